@@ -12,8 +12,8 @@ ProcessedSignal<T> ProcessTraceChannel(const solver::Trace<T>& trace,
                                        const validation::Processing& spec) {
   const int c = trace.Find(name);
   if (c < 0) throw std::out_of_range("the simulation has no channel '" + name + "'");
-  return validation::ResampleAndWindow<T>({trace.time, trace.channels[static_cast<size_t>(c)].value}, spec,
-                                          nullptr);
+  return validation::ResampleAndWindow<T>(
+      {trace.time, trace.channels[static_cast<size_t>(c)].value}, spec, nullptr);
 }
 
 template ProcessedSignal<double> ProcessTraceChannel<double>(const solver::Trace<double>&,

@@ -150,8 +150,10 @@ std::string CalibratedParameterSetText(const CalibrationResult& r) {
       const FreeParameter& f = p.parameters[i];
       for (size_t k = 0; k < f.paths.size(); ++k) {
         const auto& spec = p.body_model->parameters.spec(f.indices[k]);
-        out += fmt::format("  {}: {}\n", f.paths[k],
-                           FormatQuantity(r.fit.covariance->sd[i], spec.unit, spec.dimension, kValueDigits));
+        out += fmt::format(
+            "  {}: {}\n",
+            f.paths[k],
+            FormatQuantity(r.fit.covariance->sd[i], spec.unit, spec.dimension, kValueDigits));
       }
     }
   }

@@ -2,8 +2,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/command.h"
 #include "core/atomic_file.h"
@@ -64,12 +64,19 @@ void AddListCommand(CLI::App& app, int* exit_code) {
       const auto catalog = Load(*args);
       size_t w = 2;
       for (const auto& t : catalog.tests) w = std::max(w, t.spec.id.size());
-      fmt::print("{:<{}}  {:<15}  {:<9}  {:<16}  {}\n", "id", w, "region", "subjects", "part", "title");
+      fmt::print(
+          "{:<{}}  {:<15}  {:<9}  {:<16}  {}\n", "id", w, "region", "subjects", "part", "title");
       for (const auto& t : catalog.tests) {
         bool data = true;
         for (const auto& c : t.corridors) data = data && c.corridor.has_value();
-        fmt::print("{:<{}}  {:<15}  {:<9}  {:<16}  {}{}\n", t.spec.id, w, t.spec.body_region,
-                   t.spec.subjects.type, t.spec.model.part, t.spec.title, data ? "" : "  [corridor data missing]");
+        fmt::print("{:<{}}  {:<15}  {:<9}  {:<16}  {}{}\n",
+                   t.spec.id,
+                   w,
+                   t.spec.body_region,
+                   t.spec.subjects.type,
+                   t.spec.model.part,
+                   t.spec.title,
+                   data ? "" : "  [corridor data missing]");
       }
       fmt::print("{} test cases\n", catalog.tests.size());
       return kExitOk;
@@ -107,7 +114,8 @@ void AddSchemaCommand(CLI::App& app, int* exit_code) {
       const std::string text =
           MakeJsonSchema<validation::TestCase>("biofid catalog test case",
                                                "https://biofid.example/schema/test-case.json")
-              .dump(2) + "\n";
+              .dump(2) +
+          "\n";
       if (out->empty()) {
         std::cout << text;
       } else {

@@ -2,8 +2,8 @@
 // run history).
 #include <optional>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/command.h"
 #include "core/diagnostics.h"
@@ -35,9 +35,10 @@ struct GateArgs {
 }  // namespace
 
 void AddReportCommand(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand(
-      "report", "Write the quality report from a results file: OUT/index.html (self-contained), OUT/report.md "
-                "(+ OUT/plots/), OUT/junit.xml");
+  auto* sub = app.add_subcommand("report",
+                                 "Write the quality report from a results file: OUT/index.html "
+                                 "(self-contained), OUT/report.md "
+                                 "(+ OUT/plots/), OUT/junit.xml");
   auto a = std::make_shared<ReportArgs>();
   sub->add_option("--results", a->results, "results.json of a run")->required();
   sub->add_option("--out", a->out, "output folder")->required();
@@ -51,13 +52,21 @@ void AddReportCommand(CLI::App& app, int* exit_code) {
       const auto run = reports::ReadResults(a->results);
       std::optional<reports::Trends> trends;
       if (!a->history.empty()) {
-        trends = reports::History(a->history, reports::History::kRead, reports::HistoryOptionsFromEnvironment())
+        trends = reports::History(
+                     a->history, reports::History::kRead, reports::HistoryOptionsFromEnvironment())
                      .LoadTrends(a->trend_runs);
       }
-      const auto files = reports::WriteReport(
-          run, a->out, {.trends = trends ? &*trends : nullptr, .history_file = a->history}, a->junit);
-      fmt::print("wrote {} ({} tests, {:.0f} kB), {} ({} plots), {}\n", files.html.string(), run.tests.size(),
-                 static_cast<double>(files.html_bytes) / 1024, files.markdown.string(), files.plots,
+      const auto files =
+          reports::WriteReport(run,
+                               a->out,
+                               {.trends = trends ? &*trends : nullptr, .history_file = a->history},
+                               a->junit);
+      fmt::print("wrote {} ({} tests, {:.0f} kB), {} ({} plots), {}\n",
+                 files.html.string(),
+                 run.tests.size(),
+                 static_cast<double>(files.html_bytes) / 1024,
+                 files.markdown.string(),
+                 files.plots,
                  files.junit.string());
       return kExitOk;
     });
@@ -66,21 +75,29 @@ void AddReportCommand(CLI::App& app, int* exit_code) {
 
 void AddGateCommand(CLI::App& app, int* exit_code) {
   auto* sub = app.add_subcommand(
-      "gate", "Check a run against the catalog's gate thresholds and, with a baseline, against score drops.\n"
-              "Fails when a gated test is below its threshold, a test errored, or (with --baseline or --history)\n"
-              "any score dropped by more than --max-drop. Prints what moved and why. See docs/gate.md.\n"
-              "Exit: 0 pass, 1 fail, 2 bad input (unreadable files, a baseline that lacks a test).");
+      "gate",
+      "Check a run against the catalog's gate thresholds and, with a baseline, against score "
+      "drops.\n"
+      "Fails when a gated test is below its threshold, a test errored, or (with --baseline or "
+      "--history)\n"
+      "any score dropped by more than --max-drop. Prints what moved and why. See docs/gate.md.\n"
+      "Exit: 0 pass, 1 fail, 2 bad input (unreadable files, a baseline that lacks a test).");
   auto a = std::make_shared<GateArgs>();
   sub->add_option("--results", a->results, "results.json of a run")->required();
   auto* baseline = sub->add_option("--baseline", a->baseline, "results.json to compare with");
-  auto* history = sub->add_option("--history", a->history,
-                                  "compare with a run of this history: the newest finished one other than this run");
+  auto* history = sub->add_option(
+      "--history",
+      a->history,
+      "compare with a run of this history: the newest finished one other than this run");
   baseline->excludes(history);
-  sub->add_option("--baseline-run", a->baseline_run, "with --history: compare with this run number instead")
+  sub->add_option(
+         "--baseline-run", a->baseline_run, "with --history: compare with this run number instead")
       ->needs(history)
       ->check(CLI::PositiveNumber);
-  sub->add_option("--max-drop", a->max_drop, "allowed drop of any score against the baseline")->capture_default_str();
-  sub->add_flag("--allow-new-tests", a->allow_new_tests,
+  sub->add_option("--max-drop", a->max_drop, "allowed drop of any score against the baseline")
+      ->capture_default_str();
+  sub->add_flag("--allow-new-tests",
+                a->allow_new_tests,
                 "tests the baseline lacks are gated on their thresholds only (default: bad input)");
   sub->callback([a, exit_code] {
     *exit_code = RunGuarded([&] {
@@ -91,26 +108,33 @@ void AddGateCommand(CLI::App& app, int* exit_code) {
         base = reports::ReadResults(a->baseline);
         options.baseline_name = a->baseline;
       } else if (!a->history.empty()) {
-        const reports::History h(a->history, reports::History::kRead, reports::HistoryOptionsFromEnvironment());
+        const reports::History h(
+            a->history, reports::History::kRead, reports::HistoryOptionsFromEnvironment());
         int64_t id = a->baseline_run;
         if (id == 0) {
           const auto latest = h.LatestFinishedRun(run.run_id);
           if (!latest) {
-            ThrowInputError({.file = a->history, .rule = "holds no finished run to compare with (other than this one)",
-                             .fix = "record one with `biofid run --history FILE`, or gate without a baseline"});
+            ThrowInputError(
+                {.file = a->history,
+                 .rule = "holds no finished run to compare with (other than this one)",
+                 .fix = "record one with `biofid run --history FILE`, or gate without a baseline"});
           }
           id = *latest;
         }
         const reports::HistoryRun info = h.GetRun(id);
         if (!info.complete()) {
-          ThrowInputError({.file = a->history, .key = "--baseline-run", .value = std::to_string(id),
-                           .rule = fmt::format("run {} was interrupted: it holds {} tests, not a whole run", id,
-                                               info.recorded_tests),
-                           .fix = "pick a finished run (see `biofid history`)"});
+          ThrowInputError(
+              {.file = a->history,
+               .key = "--baseline-run",
+               .value = std::to_string(id),
+               .rule = fmt::format("run {} was interrupted: it holds {} tests, not a whole run",
+                                   id,
+                                   info.recorded_tests),
+               .fix = "pick a finished run (see `biofid history`)"});
         }
         base = h.LoadRun(id);
-        options.baseline_name = fmt::format("{} run {} ({}, commit {})", a->history, id, info.created,
-                                            info.commit.substr(0, 12));
+        options.baseline_name = fmt::format(
+            "{} run {} ({}, commit {})", a->history, id, info.created, info.commit.substr(0, 12));
       }
       if (base) options.baseline = &*base;
       const auto verdict = reports::EvaluateGate(run, options);

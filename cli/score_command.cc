@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
@@ -58,27 +58,36 @@ Columns ReadColumns(const std::string& file, const ScoreArgs& a) {
   const CsvTable t = ReadCsv(file);
   Diagnostics diag;
   if (t.num_columns() < 2) {
-    diag.Add({.file = file, .line = 1, .rule = "needs a time column and at least one value column",
+    diag.Add({.file = file,
+              .line = 1,
+              .rule = "needs a time column and at least one value column",
               .fix = "write 'time,value' rows"});
     diag.ThrowIfAny();
   }
-  auto unit_of = [&](size_t column, const std::string& fallback, std::optional<Dimension> expected) {
-    const std::string header = t.header.empty() ? "" : t.header[0][column];
-    const std::string text = BracketUnit(header).empty() ? fallback : BracketUnit(header);
-    if (text.empty()) return Unit{1.0, expected.value_or(Dimension::None())};
-    const UnitParse u = ParseUnit(text, expected);
-    if (!u.ok()) {
-      diag.Add({.file = file, .line = 1, .column = static_cast<int>(column) + 1, .key = header,
-                .value = text, .rule = u.error});
-      return Unit{1.0, expected.value_or(Dimension::None())};
-    }
-    return *u.unit;
-  };
+  auto unit_of =
+      [&](size_t column, const std::string& fallback, std::optional<Dimension> expected) {
+        const std::string header = t.header.empty() ? "" : t.header[0][column];
+        const std::string text = BracketUnit(header).empty() ? fallback : BracketUnit(header);
+        if (text.empty()) return Unit{1.0, expected.value_or(Dimension::None())};
+        const UnitParse u = ParseUnit(text, expected);
+        if (!u.ok()) {
+          diag.Add({.file = file,
+                    .line = 1,
+                    .column = static_cast<int>(column) + 1,
+                    .key = header,
+                    .value = text,
+                    .rule = u.error});
+          return Unit{1.0, expected.value_or(Dimension::None())};
+        }
+        return *u.unit;
+      };
   std::optional<Dimension> quantity;
   if (!a.quantity.empty()) {
     quantity = Dimension::FromName(a.quantity);
     if (!quantity) {
-      ThrowInputError({.key = "--quantity", .value = a.quantity, .rule = "unknown quantity name",
+      ThrowInputError({.key = "--quantity",
+                       .value = a.quantity,
+                       .rule = "unknown quantity name",
                        .fix = "e.g. force, acceleration, length, moment"});
     }
   }
@@ -88,9 +97,13 @@ Columns ReadColumns(const std::string& file, const ScoreArgs& a) {
   for (double& v : c.time) v *= tu.factor;
   for (size_t i = 1; i < c.time.size(); ++i) {
     if (!(c.time[i] > c.time[i - 1])) {
-      diag.Add({.file = file, .line = t.row_line[i], .column = 1,
-                .key = t.header.empty() ? "time" : t.header[0][0], .value = t.cell(i, 0),
-                .rule = fmt::format("time must increase (the previous row has {})", t.cell(i - 1, 0))});
+      diag.Add(
+          {.file = file,
+           .line = t.row_line[i],
+           .column = 1,
+           .key = t.header.empty() ? "time" : t.header[0][0],
+           .value = t.cell(i, 0),
+           .rule = fmt::format("time must increase (the previous row has {})", t.cell(i - 1, 0))});
       break;
     }
   }
@@ -99,8 +112,10 @@ Columns ReadColumns(const std::string& file, const ScoreArgs& a) {
     std::vector<double> v = NumericColumn(t, k, &diag);
     for (double& x : v) x *= vu.factor;
     if (v.size() != c.time.size()) {
-      diag.Add({.file = file, .column = static_cast<int>(k) + 1,
-                .rule = fmt::format("has {} values but the time column has {}", v.size(), c.time.size())});
+      diag.Add({.file = file,
+                .column = static_cast<int>(k) + 1,
+                .rule = fmt::format(
+                    "has {} values but the time column has {}", v.size(), c.time.size())});
     }
     c.dimension = vu.dimension;
     c.values.push_back(std::move(v));
@@ -115,7 +130,10 @@ validation::OptionMap ParseOptions(const std::vector<std::string>& items) {
   for (const std::string& item : items) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0) {
-      diag.Add({.key = "--option", .value = item, .rule = "must be key=value", .fix = "e.g. --option k_z=2"});
+      diag.Add({.key = "--option",
+                .value = item,
+                .rule = "must be key=value",
+                .fix = "e.g. --option k_z=2"});
       continue;
     }
     map[item.substr(0, eq)] = item.substr(eq + 1);
@@ -129,29 +147,35 @@ int Score(const ScoreArgs& a) {
   const Columns ref = ReadColumns(a.reference, a);
   const Columns cand = ReadColumns(a.candidate, a);
   if (cand.values.size() != 1) {
-    ThrowInputError({.file = a.candidate, .line = 1,
-                     .rule = fmt::format("the candidate must have exactly one value column, it has {}",
-                                         cand.values.size())});
+    ThrowInputError(
+        {.file = a.candidate,
+         .line = 1,
+         .rule = fmt::format("the candidate must have exactly one value column, it has {}",
+                             cand.values.size())});
   }
-  const Signal candidate{.name = a.candidate, .dimension = cand.dimension, .time = cand.time,
-                         .value = cand.values[0]};
+  const Signal candidate{
+      .name = a.candidate, .dimension = cand.dimension, .time = cand.time, .value = cand.values[0]};
   validation::RatingResult r;
   if (ref.values.size() == 1) {
-    const Signal reference{.name = a.reference, .dimension = ref.dimension, .time = ref.time,
-                           .value = ref.values[0]};
-    r = validation::Rate(a.method, {.response = &candidate, .reference = &reference}, options,
-                         "biofid score");
+    const Signal reference{
+        .name = a.reference, .dimension = ref.dimension, .time = ref.time, .value = ref.values[0]};
+    r = validation::Rate(
+        a.method, {.response = &candidate, .reference = &reference}, options, "biofid score");
   } else {
     corridors::SpecimenSet set{.time_history = true};
     for (size_t k = 0; k < ref.values.size(); ++k) {
       set.curves.push_back({.name = fmt::format("{} column {}", a.reference, k + 2),
-                            .x_dimension = Dimension::Time(), .y_dimension = ref.dimension,
-                            .x = ref.time, .y = ref.values[k]});
+                            .x_dimension = Dimension::Time(),
+                            .y_dimension = ref.dimension,
+                            .x = ref.time,
+                            .y = ref.values[k]});
     }
-    const corridors::Corridor corridor{.id = a.reference, .x_dimension = Dimension::Time(),
-                                       .y_dimension = ref.dimension, .shape = set};
-    r = validation::Rate(a.method, {.response = &candidate, .corridor = &corridor}, options,
-                         "biofid score");
+    const corridors::Corridor corridor{.id = a.reference,
+                                       .x_dimension = Dimension::Time(),
+                                       .y_dimension = ref.dimension,
+                                       .shape = set};
+    r = validation::Rate(
+        a.method, {.response = &candidate, .corridor = &corridor}, options, "biofid score");
   }
   if (a.json) {
     nlohmann::json j;
@@ -186,19 +210,25 @@ int Score(const ScoreArgs& a) {
 void AddScoreCommand(CLI::App& app, int* exit_code) {
   auto a = std::make_shared<ScoreArgs>();
   auto* sub = app.add_subcommand(
-      "score", "Rate a candidate signal (CSV time,value) against a reference signal or specimen set");
+      "score",
+      "Rate a candidate signal (CSV time,value) against a reference signal or specimen set");
   sub->add_option("--method", a->method, "iso18571, cora, biorank or peak")
       ->check(CLI::IsMember({"iso18571", "cora", "biorank", "peak"}))
       ->capture_default_str();
-  sub->add_option("reference", a->reference, "reference CSV (time + one value column, or one per specimen)")
+  sub->add_option(
+         "reference", a->reference, "reference CSV (time + one value column, or one per specimen)")
       ->required();
   sub->add_option("candidate", a->candidate, "candidate CSV (time,value)")->required();
   sub->add_flag("--json", a->json, "print one JSON object");
-  sub->add_option("--option", a->options, "rating option key=value (repeatable), see docs/ratings.md");
+  sub->add_option(
+      "--option", a->options, "rating option key=value (repeatable), see docs/ratings.md");
   sub->add_option("--time-unit", a->time_unit, "unit of the time columns without a [unit] header")
       ->capture_default_str();
-  sub->add_option("--value-unit", a->value_unit, "unit of the value columns without a [unit] header (default SI)");
-  sub->add_option("--quantity", a->quantity, "what the values are (force, acceleration, ...), checks units");
+  sub->add_option("--value-unit",
+                  a->value_unit,
+                  "unit of the value columns without a [unit] header (default SI)");
+  sub->add_option(
+      "--quantity", a->quantity, "what the values are (force, acceleration, ...), checks units");
   sub->callback([a, exit_code] { *exit_code = RunGuarded([&] { return Score(*a); }); });
 }
 

@@ -22,13 +22,15 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   const std::filesystem::path parent = path.has_parent_path() ? path.parent_path() : ".";
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
-  if (ec) throw std::runtime_error(fmt::format("{}: cannot create folder: {}", parent.string(), ec.message()));
+  if (ec)
+    throw std::runtime_error(
+        fmt::format("{}: cannot create folder: {}", parent.string(), ec.message()));
 
   std::string tmp = (parent / ("." + path.filename().string() + ".tmpXXXXXX")).string();
   const int fd = mkstemp(tmp.data());
   if (fd < 0) {
-    throw std::runtime_error(fmt::format("{}: cannot create a temporary file: {}", path.string(),
-                                         std::strerror(errno)));
+    throw std::runtime_error(
+        fmt::format("{}: cannot create a temporary file: {}", path.string(), std::strerror(errno)));
   }
   size_t written = 0;
   while (written < content.size()) {

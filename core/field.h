@@ -28,10 +28,10 @@ namespace biofid {
 
 struct Field {
   const char* doc = "";
-  bool optional = false;            // may be absent; the member keeps its default
-  std::optional<Dimension> unit;    // "<number> <unit>" of this dimension, stored in SI
-  bool quantity = false;            // a quantity even when `unit` is dimensionless or unset
-  std::optional<double> gt;         // bounds on numbers, in SI
+  bool optional = false;          // may be absent; the member keeps its default
+  std::optional<Dimension> unit;  // "<number> <unit>" of this dimension, stored in SI
+  bool quantity = false;          // a quantity even when `unit` is dimensionless or unset
+  std::optional<double> gt;       // bounds on numbers, in SI
   std::optional<double> ge;
   std::optional<double> le;
   std::optional<double> lt;

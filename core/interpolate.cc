@@ -19,7 +19,8 @@ std::vector<double> Linspace(double a, double b, size_t n) {
     out[0] = a;
     return out;
   }
-  for (size_t i = 0; i < n; ++i) out[i] = a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
+  for (size_t i = 0; i < n; ++i)
+    out[i] = a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
   return out;
 }
 

@@ -14,7 +14,8 @@ double InterpolateLinear(const std::vector<double>& x, const std::vector<double>
 // y on every point of `xq` (sorted); O(n + m). Values of any scalar type (double, ceres::Jet):
 // the weights depend only on the double grids, so the result is linear in y and differentiable.
 template <class T>
-std::vector<T> InterpolateLinearOnGrid(const std::vector<double>& x, const std::vector<T>& y,
+std::vector<T> InterpolateLinearOnGrid(const std::vector<double>& x,
+                                       const std::vector<T>& y,
                                        const std::vector<double>& xq) {
   std::vector<T> out(xq.size());
   std::size_t i = 1;
@@ -29,14 +30,16 @@ std::vector<T> InterpolateLinearOnGrid(const std::vector<double>& x, const std::
       continue;
     }
     while (i < x.size() - 1 && x[i] < q) ++i;
-    if (x[i - 1] > q) i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), q) - x.begin());
+    if (x[i - 1] > q)
+      i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), q) - x.begin());
     const double s = (q - x[i - 1]) / (x[i] - x[i - 1]);
     out[k] = y[i - 1] + s * (y[i] - y[i - 1]);
   }
   return out;
 }
 
-inline std::vector<double> InterpolateLinear(const std::vector<double>& x, const std::vector<double>& y,
+inline std::vector<double> InterpolateLinear(const std::vector<double>& x,
+                                             const std::vector<double>& y,
                                              const std::vector<double>& xq) {
   return InterpolateLinearOnGrid(x, y, xq);
 }

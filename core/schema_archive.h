@@ -50,8 +50,7 @@ class JsonSchemaArchive {
     } else if constexpr (IsVector<T>::value) {
       Field element = field;
       element.non_empty = false;
-      nlohmann::json s = {{"type", "array"},
-                          {"items", SchemaOf<typename T::value_type>(element)}};
+      nlohmann::json s = {{"type", "array"}, {"items", SchemaOf<typename T::value_type>(element)}};
       if (field.non_empty) s["minItems"] = 1;
       return s;
     } else if constexpr (IsStringMap<T>::value) {

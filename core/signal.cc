@@ -7,8 +7,11 @@
 namespace biofid {
 namespace {
 
-std::string CheckSeries(const std::vector<double>& a, const std::vector<double>& b,
-                        const char* a_name, const char* b_name, size_t min_samples) {
+std::string CheckSeries(const std::vector<double>& a,
+                        const std::vector<double>& b,
+                        const char* a_name,
+                        const char* b_name,
+                        size_t min_samples) {
   if (a.size() != b.size()) {
     return fmt::format("{} has {} samples but {} has {}", a_name, a.size(), b_name, b.size());
   }
@@ -29,8 +32,8 @@ std::string CheckSignal(const Signal& s, size_t min_samples) {
   if (!why.empty()) return why;
   for (size_t i = 1; i < s.time.size(); ++i) {
     if (!(s.time[i] > s.time[i - 1])) {
-      return fmt::format("time does not increase at sample {} ({} s after {} s)", i, s.time[i],
-                         s.time[i - 1]);
+      return fmt::format(
+          "time does not increase at sample {} ({} s after {} s)", i, s.time[i], s.time[i - 1]);
     }
   }
   return "";
@@ -41,7 +44,10 @@ std::string CheckCurve(const Curve& c, size_t min_points) {
 }
 
 Curve CrossPlot(const Signal& x, const Signal& y, const std::string& name) {
-  Curve c{.name = name, .x_dimension = x.dimension, .y_dimension = y.dimension, .x = x.value,
+  Curve c{.name = name,
+          .x_dimension = x.dimension,
+          .y_dimension = y.dimension,
+          .x = x.value,
           .y = y.value};
   return c;
 }

@@ -12,10 +12,10 @@
 namespace biofid {
 namespace {
 
-constexpr double kStandardGravity = 9.80665;       // m/s^2, SAE J211 / ISO 80000
-constexpr double kPoundMass = 0.45359237;          // kg, international avoirdupois pound
+constexpr double kStandardGravity = 9.80665;  // m/s^2, SAE J211 / ISO 80000
+constexpr double kPoundMass = 0.45359237;     // kg, international avoirdupois pound
 constexpr double kPoundForce = kPoundMass * kStandardGravity;  // N
-constexpr double kInch = 0.0254;                   // m
+constexpr double kInch = 0.0254;                               // m
 constexpr double kPi = 3.14159265358979323846;
 
 struct UnitEntry {
@@ -260,8 +260,11 @@ UnitParse ParseUnit(std::string_view raw, std::optional<Dimension> expected) {
     unit.dimension = unit.dimension * match->dimension.Pow(f.exponent);
   }
   if (expected && !(unit.dimension == *expected)) {
-    result.error = fmt::format("unit '{}' is a {}, expected a {} (e.g. '{}')", text,
-                               unit.dimension.Name(), expected->Name(), expected->SiUnit());
+    result.error = fmt::format("unit '{}' is a {}, expected a {} (e.g. '{}')",
+                               text,
+                               unit.dimension.Name(),
+                               expected->Name(),
+                               expected->SiUnit());
     return result;
   }
   result.unit = unit;
@@ -276,8 +279,8 @@ Quantity ParseQuantity(std::string_view raw, Dimension expected) {
   const char* end = text.data() + text.size();
   const auto parsed = std::from_chars(begin, end, value);
   if (parsed.ec != std::errc()) {
-    q.error = fmt::format("'{}' is not a number with a unit (write e.g. '1.5 {}')", text,
-                          expected.SiUnit());
+    q.error = fmt::format(
+        "'{}' is not a number with a unit (write e.g. '1.5 {}')", text, expected.SiUnit());
     return q;
   }
   if (!std::isfinite(value)) {
@@ -290,8 +293,10 @@ Quantity ParseQuantity(std::string_view raw, Dimension expected) {
       q.si = value;
       return q;
     }
-    q.error = fmt::format("missing unit: a {} needs one (write e.g. '{} {}')", expected.Name(),
-                          text, expected.SiUnit());
+    q.error = fmt::format("missing unit: a {} needs one (write e.g. '{} {}')",
+                          expected.Name(),
+                          text,
+                          expected.SiUnit());
     return q;
   }
   const UnitParse unit = ParseUnit(unit_text, expected);

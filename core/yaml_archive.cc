@@ -5,7 +5,9 @@
 
 namespace biofid {
 
-YamlReadArchive::YamlReadArchive(const YAML::Node& node, std::string file, std::string path,
+YamlReadArchive::YamlReadArchive(const YAML::Node& node,
+                                 std::string file,
+                                 std::string path,
                                  Diagnostics* diag)
     : node_(node), file_(std::move(file)), path_(std::move(path)), diag_(diag) {
   if (!node_.IsMap()) {
@@ -36,8 +38,10 @@ void YamlReadArchive::Finish() {
   }
 }
 
-void YamlReadArchive::Report(const YAML::Node& node, const std::string& key,
-                             const std::string& value, const std::string& rule,
+void YamlReadArchive::Report(const YAML::Node& node,
+                             const std::string& key,
+                             const std::string& value,
+                             const std::string& rule,
                              const std::string& fix) const {
   const YAML::Mark mark = node.Mark();
   const bool known = mark.line >= 0 && mark.pos >= 0;
@@ -57,7 +61,9 @@ std::string YamlReadArchive::Scalar(const YAML::Node& n) {
   return "";
 }
 
-void YamlReadArchive::ReadString(const YAML::Node& n, const std::string& path, std::string* value,
+void YamlReadArchive::ReadString(const YAML::Node& n,
+                                 const std::string& path,
+                                 std::string* value,
                                  const Field& field) {
   if (!n.IsScalar()) {
     Report(n, path, Scalar(n), "must be a text value");
@@ -68,7 +74,10 @@ void YamlReadArchive::ReadString(const YAML::Node& n, const std::string& path, s
   if (!field.one_of.empty() &&
       std::find(field.one_of.begin(), field.one_of.end(), *value) == field.one_of.end()) {
     const std::string guess = DidYouMean(*value, field.one_of);
-    Report(n, path, *value, fmt::format("must be one of: {}", fmt::join(field.one_of, ", ")),
+    Report(n,
+           path,
+           *value,
+           fmt::format("must be one of: {}", fmt::join(field.one_of, ", ")),
            guess.empty() ? "" : fmt::format("did you mean '{}'?", guess));
   }
   if (field.pattern != nullptr && !std::regex_match(*value, std::regex(field.pattern))) {
@@ -84,7 +93,9 @@ void YamlReadArchive::ReadBool(const YAML::Node& n, const std::string& path, boo
   *value = n.Scalar() == "true";
 }
 
-void YamlReadArchive::ReadInt(const YAML::Node& n, const std::string& path, int* value,
+void YamlReadArchive::ReadInt(const YAML::Node& n,
+                              const std::string& path,
+                              int* value,
                               const Field& field) {
   int parsed = 0;
   if (!n.IsScalar() || !YAML::convert<int>::decode(n, parsed)) {
@@ -95,7 +106,9 @@ void YamlReadArchive::ReadInt(const YAML::Node& n, const std::string& path, int*
   CheckBounds(n, path, n.Scalar(), parsed, field);
 }
 
-void YamlReadArchive::ReadDouble(const YAML::Node& n, const std::string& path, double* value,
+void YamlReadArchive::ReadDouble(const YAML::Node& n,
+                                 const std::string& path,
+                                 double* value,
                                  const Field& field) {
   if (!n.IsScalar()) {
     Report(n, path, Scalar(n), "must be a number");
@@ -120,10 +133,15 @@ void YamlReadArchive::ReadDouble(const YAML::Node& n, const std::string& path, d
   CheckBounds(n, path, text, *value, field);
 }
 
-void YamlReadArchive::CheckBounds(const YAML::Node& n, const std::string& path,
-                                  const std::string& text, double si, const Field& field) {
+void YamlReadArchive::CheckBounds(const YAML::Node& n,
+                                  const std::string& path,
+                                  const std::string& text,
+                                  double si,
+                                  const Field& field) {
   const std::string unit = field.unit ? " " + field.unit->SiUnit() : "";
-  auto bound = [&](const char* op, double b) { return fmt::format("must be {} {}{}", op, b, unit); };
+  auto bound = [&](const char* op, double b) {
+    return fmt::format("must be {} {}{}", op, b, unit);
+  };
   if (field.gt && !(si > *field.gt)) Report(n, path, text, bound(">", *field.gt));
   if (field.ge && !(si >= *field.ge)) Report(n, path, text, bound(">=", *field.ge));
   if (field.lt && !(si < *field.lt)) Report(n, path, text, bound("<", *field.lt));

@@ -45,7 +45,10 @@ class YamlReadArchive {
       if constexpr (IsOptional<T>::value) {
         value->reset();
       } else if (!field.optional) {
-        Report(node_, Join(key), "", "is required but missing",
+        Report(node_,
+               Join(key),
+               "",
+               "is required but missing",
                field.doc[0] ? fmt::format("add '{}:' ({})", key, field.doc)
                             : fmt::format("add '{}:'", key));
       }
@@ -61,13 +64,14 @@ class YamlReadArchive {
   Diagnostics* diagnostics() const { return diag_; }
 
   // Adds a diagnostic located at `node`.
-  void Report(const YAML::Node& node, const std::string& key, const std::string& value,
-              const std::string& rule, const std::string& fix = "") const;
+  void Report(const YAML::Node& node,
+              const std::string& key,
+              const std::string& value,
+              const std::string& rule,
+              const std::string& fix = "") const;
 
  private:
-  std::string Join(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
+  std::string Join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
   template <class T>
   void Read(const YAML::Node& n, const std::string& path, T* value, const Field& field) {
@@ -118,13 +122,18 @@ class YamlReadArchive {
   }
 
   static std::string Scalar(const YAML::Node& n);
-  void ReadString(const YAML::Node& n, const std::string& path, std::string* value,
+  void ReadString(const YAML::Node& n,
+                  const std::string& path,
+                  std::string* value,
                   const Field& field);
   void ReadBool(const YAML::Node& n, const std::string& path, bool* value);
   void ReadInt(const YAML::Node& n, const std::string& path, int* value, const Field& field);
   void ReadDouble(const YAML::Node& n, const std::string& path, double* value, const Field& field);
-  void CheckBounds(const YAML::Node& n, const std::string& path, const std::string& text,
-                   double si, const Field& field);
+  void CheckBounds(const YAML::Node& n,
+                   const std::string& path,
+                   const std::string& text,
+                   double si,
+                   const Field& field);
 
   YAML::Node node_;
   std::string file_;

@@ -4,8 +4,11 @@
 
 namespace biofid {
 
-Diagnostic YamlLocator::At(const std::vector<std::string>& path, std::string key, std::string value,
-                           std::string rule, std::string fix) const {
+Diagnostic YamlLocator::At(const std::vector<std::string>& path,
+                           std::string key,
+                           std::string value,
+                           std::string rule,
+                           std::string fix) const {
   YAML::Node node = root_;
   YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
   for (const auto& p : path) {
@@ -23,9 +26,13 @@ Diagnostic YamlLocator::At(const std::vector<std::string>& path, std::string key
     node.reset(next);  // rebind: yaml-cpp's operator= would overwrite the node in the tree
     mark = node.Mark();
   }
-  return {.file = file_, .line = mark.line >= 0 ? mark.line + 1 : 0,
-          .column = mark.column >= 0 ? mark.column + 1 : 0, .key = std::move(key),
-          .value = std::move(value), .rule = std::move(rule), .fix = std::move(fix)};
+  return {.file = file_,
+          .line = mark.line >= 0 ? mark.line + 1 : 0,
+          .column = mark.column >= 0 ? mark.column + 1 : 0,
+          .key = std::move(key),
+          .value = std::move(value),
+          .rule = std::move(rule),
+          .fix = std::move(fix)};
 }
 
 std::string YamlIndex(size_t i) { return fmt::format("[{}]", i); }

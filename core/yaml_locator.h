@@ -22,8 +22,11 @@ class YamlLocator {
  public:
   YamlLocator(YAML::Node root, std::string file) : root_(std::move(root)), file_(std::move(file)) {}
 
-  Diagnostic At(const std::vector<std::string>& path, std::string key, std::string value,
-                std::string rule, std::string fix = "") const;
+  Diagnostic At(const std::vector<std::string>& path,
+                std::string key,
+                std::string value,
+                std::string rule,
+                std::string fix = "") const;
 
   const std::string& file() const { return file_; }
 

@@ -43,15 +43,15 @@ struct SpecimenSet {
 
 struct PeakTarget {
   Dimension dimension;
-  double mean = 0;                    // SI
-  double sd = 0;                      // SI, >= 0
-  std::optional<double> time_mean;    // s
-  std::optional<double> time_sd;      // s
+  double mean = 0;                  // SI
+  double sd = 0;                    // SI, >= 0
+  std::optional<double> time_mean;  // s
+  std::optional<double> time_sd;    // s
 };
 
 struct Corridor {
-  std::string id;               // unique within a test case, e.g. "force_deflection"
-  Dimension x_dimension;        // Time for time histories
+  std::string id;         // unique within a test case, e.g. "force_deflection"
+  Dimension x_dimension;  // Time for time histories
   Dimension y_dimension;
   std::variant<TimeBand, XyBand, SpecimenSet, PeakTarget> shape;
 

@@ -2,8 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -17,7 +17,8 @@ constexpr int kMaxDepth = 256;
 
 class Parser {
  public:
-  explicit Parser(std::string_view text) : p_(text.data()), begin_(text.data()), end_(text.data() + text.size()) {}
+  explicit Parser(std::string_view text)
+      : p_(text.data()), begin_(text.data()), end_(text.data() + text.size()) {}
 
   json ParseDocument() {
     SkipSpace();
@@ -53,13 +54,23 @@ class Parser {
     if (depth > kMaxDepth) Fail("nested too deeply");
     if (p_ == end_) Fail("expected a value");
     switch (*p_) {
-      case '{': return ParseObject(depth);
-      case '[': return ParseArray(depth);
-      case '"': return ParseString();
-      case 't': Literal("true"); return true;
-      case 'f': Literal("false"); return false;
-      case 'n': Literal("null"); return nullptr;
-      default: return ParseNumber();
+      case '{':
+        return ParseObject(depth);
+      case '[':
+        return ParseArray(depth);
+      case '"':
+        return ParseString();
+      case 't':
+        Literal("true");
+        return true;
+      case 'f':
+        Literal("false");
+        return false;
+      case 'n':
+        Literal("null");
+        return nullptr;
+      default:
+        return ParseNumber();
     }
   }
 
@@ -78,7 +89,8 @@ class Parser {
       SkipSpace();
       Expect(':');
       SkipSpace();
-      object[std::move(key)] = ParseValue(depth + 1);  // a repeated key: the last one wins, as in nlohmann
+      object[std::move(key)] =
+          ParseValue(depth + 1);  // a repeated key: the last one wins, as in nlohmann
       SkipSpace();
       if (p_ != end_ && *p_ == ',') {
         ++p_;
@@ -190,10 +202,14 @@ class Parser {
     for (int i = 0; i < 4; ++i, ++p_) {
       const char c = *p_;
       v <<= 4;
-      if (c >= '0' && c <= '9') v |= static_cast<uint32_t>(c - '0');
-      else if (c >= 'a' && c <= 'f') v |= static_cast<uint32_t>(c - 'a' + 10);
-      else if (c >= 'A' && c <= 'F') v |= static_cast<uint32_t>(c - 'A' + 10);
-      else Fail("expected four hex digits after \\u");
+      if (c >= '0' && c <= '9')
+        v |= static_cast<uint32_t>(c - '0');
+      else if (c >= 'a' && c <= 'f')
+        v |= static_cast<uint32_t>(c - 'a' + 10);
+      else if (c >= 'A' && c <= 'F')
+        v |= static_cast<uint32_t>(c - 'A' + 10);
+      else
+        Fail("expected four hex digits after \\u");
     }
     return v;
   }
@@ -203,7 +219,8 @@ class Parser {
     std::string out;
     for (;;) {
       const char* run = p_;
-      while (p_ != end_ && *p_ != '"' && *p_ != '\\' && static_cast<unsigned char>(*p_) >= 0x20) ++p_;
+      while (p_ != end_ && *p_ != '"' && *p_ != '\\' && static_cast<unsigned char>(*p_) >= 0x20)
+        ++p_;
       out.append(run, p_);
       if (p_ == end_) Fail("unterminated string");
       const char c = *p_;
@@ -215,18 +232,35 @@ class Parser {
       ++p_;
       if (p_ == end_) Fail("unterminated string");
       switch (*p_++) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           uint32_t cp = Hex4();
           if (cp >= 0xD800 && cp <= 0xDBFF) {  // a surrogate pair
-            if (end_ - p_ < 2 || p_[0] != '\\' || p_[1] != 'u') Fail("unpaired surrogate in \\u escape");
+            if (end_ - p_ < 2 || p_[0] != '\\' || p_[1] != 'u')
+              Fail("unpaired surrogate in \\u escape");
             p_ += 2;
             const uint32_t low = Hex4();
             if (low < 0xDC00 || low > 0xDFFF) Fail("unpaired surrogate in \\u escape");
@@ -237,7 +271,9 @@ class Parser {
           AppendUtf8(cp, &out);
           break;
         }
-        default: --p_; Fail("unknown escape in a string");
+        default:
+          --p_;
+          Fail("unknown escape in a string");
       }
     }
   }

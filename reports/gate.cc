@@ -24,7 +24,8 @@ std::string Join(const std::vector<std::string>& parts) {
   return out;
 }
 
-const validation::RatingOutcome* MatchRating(const CaseResult& base, const validation::RatingOutcome& r,
+const validation::RatingOutcome* MatchRating(const CaseResult& base,
+                                             const validation::RatingOutcome& r,
                                              std::vector<bool>* used) {
   for (size_t i = 0; i < base.ratings.size(); ++i) {
     const auto& b = base.ratings[i];
@@ -37,15 +38,21 @@ const validation::RatingOutcome* MatchRating(const CaseResult& base, const valid
 }
 
 // Rating lines of one test against its baseline: those that moved, fail or changed settings.
-void CompareRatings(const CaseResult& t, const CaseResult& base, const GateOptions& o, std::vector<GateLine>* out) {
+void CompareRatings(const CaseResult& t,
+                    const CaseResult& base,
+                    const GateOptions& o,
+                    std::vector<GateLine>* out) {
   std::vector<bool> used(base.ratings.size(), false);
   for (const auto& r : t.ratings) {
     const auto* b = MatchRating(base, r, &used);
     if (!b) continue;
-    GateLine line{.id = t.id, .rating = r.spec.method + "/" + r.spec.corridor, .status = r.result ? "rated" : "not_rated",
+    GateLine line{.id = t.id,
+                  .rating = r.spec.method + "/" + r.spec.corridor,
+                  .status = r.result ? "rated" : "not_rated",
                   .score = r.result ? std::optional(r.result->score) : std::nullopt,
                   .baseline = b->result ? std::optional(b->result->score) : std::nullopt,
-                  .threshold = t.gate.threshold, .gated = t.gate.enabled};
+                  .threshold = t.gate.threshold,
+                  .gated = t.gate.enabled};
     std::vector<std::string> why;
     bool show = false;
     if (line.score && line.baseline) {
@@ -57,13 +64,16 @@ void CompareRatings(const CaseResult& t, const CaseResult& base, const GateOptio
       show = std::abs(drop) >= kMovedBy;
       if (!r.result->parameters_hash.empty() && !b->result->parameters_hash.empty() &&
           r.result->parameters_hash != b->result->parameters_hash) {
-        why.push_back(fmt::format("rating settings changed ({} -> {}): scores may not be comparable",
-                                  b->result->parameters_hash, r.result->parameters_hash));
+        why.push_back(
+            fmt::format("rating settings changed ({} -> {}): scores may not be comparable",
+                        b->result->parameters_hash,
+                        r.result->parameters_hash));
         show = true;
       }
     } else if (line.baseline && !line.score) {
       line.ok = false;
-      why.push_back(fmt::format("rated {:.3f} in the baseline, not rated now: {}", *line.baseline, r.not_rated));
+      why.push_back(fmt::format(
+          "rated {:.3f} in the baseline, not rated now: {}", *line.baseline, r.not_rated));
     }
     line.reason = Join(why);
     if (show || !line.ok) out->push_back(std::move(line));
@@ -85,19 +95,29 @@ int GateVerdict::failures() const {
 
 GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
   if (!(o.max_drop >= 0 && o.max_drop <= 1)) {
-    ThrowInputError({.key = "--max-drop", .value = fmt::format("{:g}", o.max_drop),
-                     .rule = "must be a score difference in [0, 1]", .fix = "e.g. --max-drop 0.02"});
+    ThrowInputError({.key = "--max-drop",
+                     .value = fmt::format("{:g}", o.max_drop),
+                     .rule = "must be a score difference in [0, 1]",
+                     .fix = "e.g. --max-drop 0.02"});
   }
-  GateVerdict v{.passed = true, .has_baseline = o.baseline != nullptr, .baseline_name = o.baseline_name,
-                .max_drop = o.max_drop, .lines = {}};
+  GateVerdict v{.passed = true,
+                .has_baseline = o.baseline != nullptr,
+                .baseline_name = o.baseline_name,
+                .max_drop = o.max_drop,
+                .lines = {}};
   std::map<std::string, const CaseResult*> base;
   if (o.baseline) {
     for (const auto& t : o.baseline->tests) base[t.id] = &t;
   }
   Diagnostics missing;
   for (const auto& t : run.tests) {
-    GateLine line{.id = t.id, .rating = {}, .status = validation::StatusName(t.status), .score = t.score,
-                  .baseline = {}, .threshold = t.gate.threshold, .gated = t.gate.enabled};
+    GateLine line{.id = t.id,
+                  .rating = {},
+                  .status = validation::StatusName(t.status),
+                  .score = t.score,
+                  .baseline = {},
+                  .threshold = t.gate.threshold,
+                  .gated = t.gate.enabled};
     std::vector<std::string> why, notes;
     if (t.status == CaseStatus::kErrored) {
       line.ok = false;
@@ -111,9 +131,12 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
       const auto it = base.find(t.id);
       if (it == base.end()) {
         if (!o.allow_new_tests) {
-          missing.Add({.file = o.baseline_name, .key = "tests", .value = t.id,
+          missing.Add({.file = o.baseline_name,
+                       .key = "tests",
+                       .value = t.id,
                        .rule = "the baseline has no result for this test of the run",
-                       .fix = "gate against a baseline that ran it, or pass --allow-new-tests to gate new tests on "
+                       .fix = "gate against a baseline that ran it, or pass --allow-new-tests to "
+                              "gate new tests on "
                               "their thresholds only"});
         }
         notes.push_back("new: not in the baseline");
@@ -124,19 +147,22 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
           const double drop = *b.score - *t.score;
           if (drop > o.max_drop + kScoreTolerance) {
             line.ok = false;
-            why.push_back(fmt::format("dropped {:.3f} since the baseline (more than {:.3f})", drop, o.max_drop));
+            why.push_back(fmt::format(
+                "dropped {:.3f} since the baseline (more than {:.3f})", drop, o.max_drop));
           }
         } else if (b.score && !t.score && t.status != CaseStatus::kErrored) {
           line.ok = false;
           why.push_back(fmt::format("scored {:.3f} in the baseline, not rated now", *b.score));
         }
-        if (b.status == CaseStatus::kErrored && t.status != CaseStatus::kErrored) notes.push_back("errored in the baseline");
+        if (b.status == CaseStatus::kErrored && t.status != CaseStatus::kErrored)
+          notes.push_back("errored in the baseline");
         CompareRatings(t, b, o, &rating_lines);
-        const auto failing = std::count_if(rating_lines.begin(), rating_lines.end(),
-                                           [](const GateLine& r) { return !r.ok; });
+        const auto failing = std::count_if(
+            rating_lines.begin(), rating_lines.end(), [](const GateLine& r) { return !r.ok; });
         if (failing > 0) {
           line.ok = false;
-          why.push_back(fmt::format("{} rating score{} dropped (below)", failing, failing == 1 ? "" : "s"));
+          why.push_back(
+              fmt::format("{} rating score{} dropped (below)", failing, failing == 1 ? "" : "s"));
         }
       }
     }
@@ -155,8 +181,14 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
     for (const auto& t : run.tests) in_run[t.id] = true;
     for (const auto& b : o.baseline->tests) {
       if (in_run.count(b.id)) continue;
-      v.lines.push_back({.id = b.id, .rating = {}, .status = "missing", .score = {}, .baseline = b.score,
-                         .threshold = b.gate.threshold, .gated = b.gate.enabled, .ok = true,
+      v.lines.push_back({.id = b.id,
+                         .rating = {},
+                         .status = "missing",
+                         .score = {},
+                         .baseline = b.score,
+                         .threshold = b.gate.threshold,
+                         .gated = b.gate.enabled,
+                         .ok = true,
                          .reason = "in the baseline, not in this run"});
     }
   }
@@ -178,35 +210,69 @@ std::string FormatGateTable(const GateVerdict& v) {
     }
   }
   size_t width = 4;
-  for (const auto* l : shown) width = std::max(width, l->rating.empty() ? l->id.size() : l->rating.size() + 4);
+  for (const auto* l : shown)
+    width = std::max(width, l->rating.empty() ? l->id.size() : l->rating.size() + 4);
   std::string out;
   if (v.has_baseline && shown.empty()) {
-    return fmt::format("baseline: {} · allowed drop {:.3f}\nnothing moved: {} tests passed with scores unchanged\n"
-                       "gate: PASS\n",
-                       v.baseline_name, v.max_drop, unchanged);
+    return fmt::format(
+        "baseline: {} · allowed drop {:.3f}\nnothing moved: {} tests passed with scores unchanged\n"
+        "gate: PASS\n",
+        v.baseline_name,
+        v.max_drop,
+        unchanged);
   }
   if (v.has_baseline) {
     out += fmt::format("baseline: {} · allowed drop {:.3f}\n", v.baseline_name, v.max_drop);
-    out += fmt::format("{:<{}}  {:>8}  {:>6}  {:>7}  {:>9}  {:<7}  {}\n", "test", width, "baseline", "score", "change",
-                       "threshold", "verdict", "reason");
+    out += fmt::format("{:<{}}  {:>8}  {:>6}  {:>7}  {:>9}  {:<7}  {}\n",
+                       "test",
+                       width,
+                       "baseline",
+                       "score",
+                       "change",
+                       "threshold",
+                       "verdict",
+                       "reason");
   } else {
-    out += fmt::format("{:<{}}  {:>6}  {:>9}  {:<7}  {}\n", "test", width, "score", "threshold", "verdict", "reason");
+    out += fmt::format("{:<{}}  {:>6}  {:>9}  {:<7}  {}\n",
+                       "test",
+                       width,
+                       "score",
+                       "threshold",
+                       "verdict",
+                       "reason");
   }
   for (const auto* l : shown) {
     const std::string name = l->rating.empty() ? l->id : "  └ " + l->rating;
-    const std::string verdict = !l->ok ? "FAIL" : (l->rating.empty() && l->gated && l->status != "missing" ? "pass" : "-");
+    const std::string verdict =
+        !l->ok ? "FAIL" : (l->rating.empty() && l->gated && l->status != "missing" ? "pass" : "-");
     const std::string threshold = l->rating.empty() ? fmt::format("{:.3f}", l->threshold) : "";
     if (v.has_baseline) {
       const auto change = l->change();
-      out += fmt::format("{:<{}}  {:>8}  {:>6}  {:>7}  {:>9}  {:<7}  {}\n", name, width, ScoreText(l->baseline),
-                         ScoreText(l->score), change ? DeltaText(*change) : "-", threshold, verdict, l->reason);
+      out += fmt::format("{:<{}}  {:>8}  {:>6}  {:>7}  {:>9}  {:<7}  {}\n",
+                         name,
+                         width,
+                         ScoreText(l->baseline),
+                         ScoreText(l->score),
+                         change ? DeltaText(*change) : "-",
+                         threshold,
+                         verdict,
+                         l->reason);
     } else {
-      out += fmt::format("{:<{}}  {:>6}  {:>9}  {:<7}  {}\n", name, width, ScoreText(l->score), threshold, verdict,
+      out += fmt::format("{:<{}}  {:>6}  {:>9}  {:<7}  {}\n",
+                         name,
+                         width,
+                         ScoreText(l->score),
+                         threshold,
+                         verdict,
                          l->reason);
     }
   }
-  if (v.has_baseline && unchanged > 0) out += fmt::format("({} more tests passed with scores unchanged)\n", unchanged);
-  out += v.passed ? "gate: PASS\n" : fmt::format("gate: FAIL ({} failing line{})\n", v.failures(), v.failures() == 1 ? "" : "s");
+  if (v.has_baseline && unchanged > 0)
+    out += fmt::format("({} more tests passed with scores unchanged)\n", unchanged);
+  out += v.passed
+             ? "gate: PASS\n"
+             : fmt::format(
+                   "gate: FAIL ({} failing line{})\n", v.failures(), v.failures() == 1 ? "" : "s");
   return out;
 }
 

@@ -34,15 +34,15 @@ struct GateOptions {
 };
 
 struct GateLine {
-  std::string id;                   // test id
-  std::string rating;               // empty for the test's line; "method/corridor" for a rating
-  std::string status;               // passed / failed / errored / not_rated / missing
+  std::string id;      // test id
+  std::string rating;  // empty for the test's line; "method/corridor" for a rating
+  std::string status;  // passed / failed / errored / not_rated / missing
   std::optional<double> score;
-  std::optional<double> baseline;   // the baseline's score, when there is a baseline
+  std::optional<double> baseline;  // the baseline's score, when there is a baseline
   double threshold = 0;
   bool gated = true;
-  bool ok = true;                   // this line does not fail the gate
-  std::string reason;               // why it fails, or a note
+  bool ok = true;                        // this line does not fail the gate
+  std::string reason;                    // why it fails, or a note
   std::optional<double> change() const;  // score - baseline, when both exist
 };
 
@@ -51,7 +51,7 @@ struct GateVerdict {
   bool has_baseline = false;
   std::string baseline_name;
   double max_drop = 0;
-  std::vector<GateLine> lines;      // per test; rating lines follow their test where they moved
+  std::vector<GateLine> lines;  // per test; rating lines follow their test where they moved
   int failures() const;
 };
 

@@ -61,7 +61,8 @@ CREATE INDEX test_results_by_test ON test_results(test_id, run_id);
 )sql";
 
 constexpr const char* kRunColumns =
-    "id, uid, created, finished, commit_sha, biofid_version, catalog, parameter_set, parameter_hash, "
+    "id, uid, created, finished, commit_sha, biofid_version, catalog, parameter_set, "
+    "parameter_hash, "
     "rating_hash, wall_time_s, tests, passed, failed, not_rated, errored, score, "
     "(SELECT COUNT(*) FROM test_results t WHERE t.run_id = runs.id)";
 
@@ -98,7 +99,8 @@ validation::CaseStatus StatusFrom(const std::string& s) {
 
 std::string UidOf(const RunResult& run) {
   if (!run.run_id.empty()) return run.run_id;
-  return "derived-" + HashHex(run.created + "|" + run.commit + "|" + run.parameter_hash + "|" + run.catalog);
+  return "derived-" +
+         HashHex(run.created + "|" + run.commit + "|" + run.parameter_hash + "|" + run.catalog);
 }
 
 }  // namespace
@@ -109,7 +111,8 @@ HistoryOptions HistoryOptionsFromEnvironment() {
     char* end = nullptr;
     const long ms = std::strtol(v, &end, 10);
     if (end == v || *end != '\0' || ms < 0) {
-      ThrowInputError({.key = "BIOFID_HISTORY_TIMEOUT_MS", .value = v,
+      ThrowInputError({.key = "BIOFID_HISTORY_TIMEOUT_MS",
+                       .value = v,
                        .rule = "must be a whole number of milliseconds >= 0"});
     }
     o.busy_timeout_ms = static_cast<int>(ms);
@@ -121,17 +124,22 @@ History::History(const std::filesystem::path& path, Mode mode, HistoryOptions op
     : path_(path), options_(options) {
   std::error_code ec;
   if (mode == kRead && !std::filesystem::exists(path, ec)) {
-    ThrowInputError({.file = path.string(), .rule = "no such history file",
+    ThrowInputError({.file = path.string(),
+                     .rule = "no such history file",
                      .fix = "record runs first with `biofid run --history FILE`"});
   }
   if (std::filesystem::is_directory(path, ec)) {
-    ThrowInputError({.file = path.string(), .rule = "is a folder, not a history file",
+    ThrowInputError({.file = path.string(),
+                     .rule = "is a folder, not a history file",
                      .fix = "name a file, e.g. out/history.sqlite"});
   }
-  if (mode == kWrite && path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  if (mode == kWrite && path.has_parent_path())
+    std::filesystem::create_directories(path.parent_path(), ec);
   try {
-    db_ = std::make_unique<SqliteDb>(path, mode == kRead ? SqliteDb::kReadOnly : SqliteDb::kReadWriteCreate,
-                                     options.busy_timeout_ms);
+    db_ =
+        std::make_unique<SqliteDb>(path,
+                                   mode == kRead ? SqliteDb::kReadOnly : SqliteDb::kReadWriteCreate,
+                                   options.busy_timeout_ms);
     // One file on disk: the rollback journal exists only while a transaction is open, and
     // FULL sync makes a committed run survive a power cut as well as a kill.
     if (mode == kWrite) db_->Exec("PRAGMA journal_mode=DELETE; PRAGMA synchronous=FULL;");
@@ -147,17 +155,22 @@ History& History::operator=(History&&) noexcept = default;
 
 void History::Rethrow(const SqliteError& e, const std::string& what) const {
   if (e.busy()) {
-    ThrowInputError({.file = path_.string(),
-                     .rule = fmt::format("the history database is locked by another process (waited {} ms to {})",
-                                         options_.busy_timeout_ms, what),
-                     .fix = "wait for the other biofid or sqlite3 to finish, or use another --history file"});
+    ThrowInputError(
+        {.file = path_.string(),
+         .rule =
+             fmt::format("the history database is locked by another process (waited {} ms to {})",
+                         options_.busy_timeout_ms,
+                         what),
+         .fix = "wait for the other biofid or sqlite3 to finish, or use another --history file"});
   }
   if (e.corrupt()) {
     ThrowInputError({.file = path_.string(),
-                     .rule = fmt::format("the history database is corrupt or not an SQLite file ({})", e.what()),
+                     .rule = fmt::format(
+                         "the history database is corrupt or not an SQLite file ({})", e.what()),
                      .fix = "restore it from a backup, or move it away to start a new history"});
   }
-  ThrowInputError({.file = path_.string(), .rule = fmt::format("cannot {} the history database: {}", what, e.what())});
+  ThrowInputError({.file = path_.string(),
+                   .rule = fmt::format("cannot {} the history database: {}", what, e.what())});
 }
 
 void History::CheckSchema(Mode mode) {
@@ -169,7 +182,8 @@ void History::CheckSchema(Mode mode) {
     };
     if (count_tables() == 0) {
       if (mode == kRead) {
-        ThrowInputError({.file = path_.string(), .rule = "is empty, not a biofid history",
+        ThrowInputError({.file = path_.string(),
+                         .rule = "is empty, not a biofid history",
                          .fix = "record runs first with `biofid run --history FILE`"});
       }
       SqliteTransaction tx(db_.get());
@@ -183,32 +197,42 @@ void History::CheckSchema(Mode mode) {
     }
     std::map<std::string, std::string> meta;
     {
-      SqliteStatement has(*db_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
+      SqliteStatement has(
+          *db_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
       has.Step();
       if (has.Int(0) == 0) {
-        ThrowInputError({.file = path_.string(), .key = "meta",
-                         .rule = "is an SQLite database but not a biofid history (it has no table 'meta')",
-                         .fix = "name a new file, or the history that `biofid run --history` wrote"});
+        ThrowInputError(
+            {.file = path_.string(),
+             .key = "meta",
+             .rule = "is an SQLite database but not a biofid history (it has no table 'meta')",
+             .fix = "name a new file, or the history that `biofid run --history` wrote"});
       }
       SqliteStatement s(*db_, "SELECT key, value FROM meta");
       while (s.Step()) meta[s.Text(0)] = s.Text(1);
     }
     if (meta["schema"] != "biofid-history") {
-      ThrowInputError({.file = path_.string(), .key = "meta.schema", .value = meta["schema"],
+      ThrowInputError({.file = path_.string(),
+                       .key = "meta.schema",
+                       .value = meta["schema"],
                        .rule = "is not a biofid history (expected 'biofid-history')"});
     }
     if (meta["schema_version"] != std::to_string(kSchemaVersion)) {
-      ThrowInputError({.file = path_.string(), .key = "meta.schema_version", .value = meta["schema_version"],
-                       .rule = fmt::format("this biofid reads history schema version {}", kSchemaVersion),
-                       .fix = "use the biofid that wrote this history, or start a new history file"});
+      ThrowInputError(
+          {.file = path_.string(),
+           .key = "meta.schema_version",
+           .value = meta["schema_version"],
+           .rule = fmt::format("this biofid reads history schema version {}", kSchemaVersion),
+           .fix = "use the biofid that wrote this history, or start a new history file"});
     }
     if (mode == kWrite) {
       // Appending to a damaged file would bury the damage: check every page once per run.
       SqliteStatement check(*db_, "PRAGMA quick_check");
       if (check.Step() && check.Text(0) != "ok") {
-        ThrowInputError({.file = path_.string(),
-                         .rule = fmt::format("the history database is corrupt (quick_check: {})", check.Text(0)),
-                         .fix = "restore it from a backup, or move it away to start a new history"});
+        ThrowInputError(
+            {.file = path_.string(),
+             .rule =
+                 fmt::format("the history database is corrupt (quick_check: {})", check.Text(0)),
+             .fix = "restore it from a backup, or move it away to start a new history"});
       }
     }
   } catch (const SqliteError& e) {
@@ -218,32 +242,52 @@ void History::CheckSchema(Mode mode) {
 
 void History::InsertTests(int64_t run, const std::vector<const CaseResult*>& tests) {
   SqliteStatement drop_ratings(*db_, "DELETE FROM rating_results WHERE run_id = ? AND test_id = ?");
-  SqliteStatement insert_test(*db_,
-                              "INSERT OR REPLACE INTO test_results(run_id, test_id, body_region, subject_type, status, "
-                              "score, threshold, gated, rating_hash, wall_time_s, error) "
-                              "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  SqliteStatement insert_rating(*db_,
-                                "INSERT INTO rating_results(run_id, test_id, position, method, corridor, weight, score, "
-                                "parameters_hash, subscores, not_rated) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  SqliteStatement insert_test(
+      *db_,
+      "INSERT OR REPLACE INTO test_results(run_id, test_id, body_region, subject_type, status, "
+      "score, threshold, gated, rating_hash, wall_time_s, error) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  SqliteStatement insert_rating(
+      *db_,
+      "INSERT INTO rating_results(run_id, test_id, position, method, corridor, weight, score, "
+      "parameters_hash, subscores, not_rated) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const CaseResult* t : tests) {
     drop_ratings.Bind(1, run).Bind(2, t->id).Run();
-    insert_test.Bind(1, run).Bind(2, t->id).Bind(3, t->body_region).Bind(4, t->subject_type)
-        .Bind(5, validation::StatusName(t->status)).Bind(6, t->score).Bind(7, t->gate.threshold)
-        .Bind(8, int64_t{t->gate.enabled ? 1 : 0}).Bind(9, RatingHash(*t)).Bind(10, t->wall_time)
-        .Bind(11, t->error).Run();
+    insert_test.Bind(1, run)
+        .Bind(2, t->id)
+        .Bind(3, t->body_region)
+        .Bind(4, t->subject_type)
+        .Bind(5, validation::StatusName(t->status))
+        .Bind(6, t->score)
+        .Bind(7, t->gate.threshold)
+        .Bind(8, int64_t{t->gate.enabled ? 1 : 0})
+        .Bind(9, RatingHash(*t))
+        .Bind(10, t->wall_time)
+        .Bind(11, t->error)
+        .Run();
     for (size_t i = 0; i < t->ratings.size(); ++i) {
       const auto& r = t->ratings[i];
-      nlohmann::json subscores = nlohmann::json::array();  // [[name, value], ...] in the rating's order
+      nlohmann::json subscores =
+          nlohmann::json::array();  // [[name, value], ...] in the rating's order
       std::optional<double> score;
       std::string hash;
       if (r.result) {
-        for (const auto& s : r.result->subscores) subscores.push_back(nlohmann::json::array({s.name, s.value}));
+        for (const auto& s : r.result->subscores)
+          subscores.push_back(nlohmann::json::array({s.name, s.value}));
         score = r.result->score;
         hash = r.result->parameters_hash;
       }
-      insert_rating.Bind(1, run).Bind(2, t->id).Bind(3, static_cast<int64_t>(i)).Bind(4, r.spec.method)
-          .Bind(5, r.spec.corridor).Bind(6, r.spec.weight).Bind(7, score).Bind(8, hash)
-          .Bind(9, subscores.dump()).Bind(10, r.not_rated).Run();
+      insert_rating.Bind(1, run)
+          .Bind(2, t->id)
+          .Bind(3, static_cast<int64_t>(i))
+          .Bind(4, r.spec.method)
+          .Bind(5, r.spec.corridor)
+          .Bind(6, r.spec.weight)
+          .Bind(7, score)
+          .Bind(8, hash)
+          .Bind(9, subscores.dump())
+          .Bind(10, r.not_rated)
+          .Run();
     }
   }
 }
@@ -251,11 +295,20 @@ void History::InsertTests(int64_t run, const std::vector<const CaseResult*>& tes
 void History::UpdateTotals(int64_t run, const RunResult& result) {
   const StatusCounts n = CountStatuses(result.tests);
   SqliteStatement s(*db_,
-                    "UPDATE runs SET finished = ?, parameter_hash = ?, rating_hash = ?, wall_time_s = ?, tests = ?, "
+                    "UPDATE runs SET finished = ?, parameter_hash = ?, rating_hash = ?, "
+                    "wall_time_s = ?, tests = ?, "
                     "passed = ?, failed = ?, not_rated = ?, errored = ?, score = ? WHERE id = ?");
-  s.Bind(1, NowUtc()).Bind(2, result.parameter_hash).Bind(3, RatingHash(result)).Bind(4, result.wall_time)
-      .Bind(5, int64_t{n.total()}).Bind(6, int64_t{n.passed}).Bind(7, int64_t{n.failed})
-      .Bind(8, int64_t{n.not_rated}).Bind(9, int64_t{n.errored}).Bind(10, OverallScore(result)).Bind(11, run)
+  s.Bind(1, NowUtc())
+      .Bind(2, result.parameter_hash)
+      .Bind(3, RatingHash(result))
+      .Bind(4, result.wall_time)
+      .Bind(5, int64_t{n.total()})
+      .Bind(6, int64_t{n.passed})
+      .Bind(7, int64_t{n.failed})
+      .Bind(8, int64_t{n.not_rated})
+      .Bind(9, int64_t{n.errored})
+      .Bind(10, OverallScore(result))
+      .Bind(11, run)
       .Run();
 }
 
@@ -268,17 +321,26 @@ int64_t History::BeginRun(const RunResult& header) {
     if (find.Step()) {
       const int64_t old = find.Int(0);
       for (const char* table : {"rating_results", "test_results", "runs"}) {
-        SqliteStatement drop(*db_, fmt::format("DELETE FROM {} WHERE {} = ?", table,
-                                               std::string(table) == "runs" ? "id" : "run_id"));
+        SqliteStatement drop(*db_,
+                             fmt::format("DELETE FROM {} WHERE {} = ?",
+                                         table,
+                                         std::string(table) == "runs" ? "id" : "run_id"));
         drop.Bind(1, old).Run();
       }
     }
-    SqliteStatement insert(*db_,
-                           "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
-                           "parameter_hash, rating_hash, wall_time_s, tests, passed, failed, not_rated, errored) "
-                           "VALUES (?, ?, ?, ?, ?, ?, ?, '', 0, 0, 0, 0, 0, 0)");
-    insert.Bind(1, uid).Bind(2, header.created).Bind(3, header.commit).Bind(4, header.biofid_version)
-        .Bind(5, header.catalog).Bind(6, header.parameter_set).Bind(7, header.parameter_hash).Run();
+    SqliteStatement insert(
+        *db_,
+        "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
+        "parameter_hash, rating_hash, wall_time_s, tests, passed, failed, not_rated, errored) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, '', 0, 0, 0, 0, 0, 0)");
+    insert.Bind(1, uid)
+        .Bind(2, header.created)
+        .Bind(3, header.commit)
+        .Bind(4, header.biofid_version)
+        .Bind(5, header.catalog)
+        .Bind(6, header.parameter_set)
+        .Bind(7, header.parameter_hash)
+        .Run();
     const int64_t id = db_->LastInsertRowId();
     tx.Commit();
     return id;
@@ -328,18 +390,26 @@ int64_t History::RecordRun(const RunResult& result) {
       find.Bind(1, uid);
       if (find.Step()) {
         const int64_t old = find.Int(0);
-        for (const char* sql : {"DELETE FROM rating_results WHERE run_id = ?", "DELETE FROM test_results WHERE run_id = ?",
+        for (const char* sql : {"DELETE FROM rating_results WHERE run_id = ?",
+                                "DELETE FROM test_results WHERE run_id = ?",
                                 "DELETE FROM runs WHERE id = ?"}) {
           SqliteStatement drop(*db_, sql);
           drop.Bind(1, old).Run();
         }
       }
     }
-    SqliteStatement insert(*db_,
-                           "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
-                           "parameter_hash, rating_hash) VALUES (?, ?, ?, ?, ?, ?, ?, '')");
-    insert.Bind(1, uid).Bind(2, result.created).Bind(3, result.commit).Bind(4, result.biofid_version)
-        .Bind(5, result.catalog).Bind(6, result.parameter_set).Bind(7, result.parameter_hash).Run();
+    SqliteStatement insert(
+        *db_,
+        "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
+        "parameter_hash, rating_hash) VALUES (?, ?, ?, ?, ?, ?, ?, '')");
+    insert.Bind(1, uid)
+        .Bind(2, result.created)
+        .Bind(3, result.commit)
+        .Bind(4, result.biofid_version)
+        .Bind(5, result.catalog)
+        .Bind(6, result.parameter_set)
+        .Bind(7, result.parameter_hash)
+        .Run();
     const int64_t id = db_->LastInsertRowId();
     std::vector<const CaseResult*> all;
     for (const auto& t : result.tests) all.push_back(&t);
@@ -354,7 +424,8 @@ int64_t History::RecordRun(const RunResult& result) {
 
 std::vector<HistoryRun> History::ListRuns(int limit) const {
   try {
-    SqliteStatement s(*db_, fmt::format("SELECT {} FROM runs ORDER BY id DESC LIMIT ?", kRunColumns));
+    SqliteStatement s(*db_,
+                      fmt::format("SELECT {} FROM runs ORDER BY id DESC LIMIT ?", kRunColumns));
     s.Bind(1, int64_t{limit > 0 ? limit : -1});
     std::vector<HistoryRun> out;
     while (s.Step()) out.push_back(RunFrom(s));
@@ -369,7 +440,9 @@ HistoryRun History::GetRun(int64_t id) const {
     SqliteStatement s(*db_, fmt::format("SELECT {} FROM runs WHERE id = ?", kRunColumns));
     s.Bind(1, id);
     if (!s.Step()) {
-      ThrowInputError({.file = path_.string(), .key = "run", .value = std::to_string(id),
+      ThrowInputError({.file = path_.string(),
+                       .key = "run",
+                       .value = std::to_string(id),
                        .rule = "no run with this number in the history",
                        .fix = fmt::format("see `biofid history --db {}`", path_.string())});
     }
@@ -381,16 +454,21 @@ HistoryRun History::GetRun(int64_t id) const {
 
 std::vector<TrendPoint> History::LoadTrend(const std::string& test_id, int runs) const {
   try {
-    SqliteStatement s(*db_,
-                      "SELECT r.id, r.uid, r.created, r.commit_sha, t.status, t.score "
-                      "FROM test_results t JOIN runs r ON r.id = t.run_id "
-                      "WHERE t.test_id = ? AND r.id IN "
-                      "(SELECT id FROM runs WHERE finished IS NOT NULL ORDER BY id DESC LIMIT ?) ORDER BY r.id");
+    SqliteStatement s(
+        *db_,
+        "SELECT r.id, r.uid, r.created, r.commit_sha, t.status, t.score "
+        "FROM test_results t JOIN runs r ON r.id = t.run_id "
+        "WHERE t.test_id = ? AND r.id IN "
+        "(SELECT id FROM runs WHERE finished IS NOT NULL ORDER BY id DESC LIMIT ?) ORDER BY r.id");
     s.Bind(1, test_id).Bind(2, int64_t{runs > 0 ? runs : -1});
     std::vector<TrendPoint> points;
     while (s.Step()) {
-      points.push_back({.run = s.Int(0), .run_uid = s.Text(1), .created = s.Text(2), .commit = s.Text(3),
-                        .status = s.Text(4), .score = s.OptionalDouble(5)});
+      points.push_back({.run = s.Int(0),
+                        .run_uid = s.Text(1),
+                        .created = s.Text(2),
+                        .commit = s.Text(3),
+                        .status = s.Text(4),
+                        .score = s.OptionalDouble(5)});
     }
     return points;
   } catch (const SqliteError& e) {
@@ -400,16 +478,21 @@ std::vector<TrendPoint> History::LoadTrend(const std::string& test_id, int runs)
 
 Trends History::LoadTrends(int runs) const {
   try {
-    SqliteStatement s(*db_,
-                      "SELECT t.test_id, r.id, r.uid, r.created, r.commit_sha, t.status, t.score "
-                      "FROM test_results t JOIN runs r ON r.id = t.run_id "
-                      "WHERE r.id IN (SELECT id FROM runs WHERE finished IS NOT NULL ORDER BY id DESC LIMIT ?) "
-                      "ORDER BY t.test_id, r.id");
+    SqliteStatement s(
+        *db_,
+        "SELECT t.test_id, r.id, r.uid, r.created, r.commit_sha, t.status, t.score "
+        "FROM test_results t JOIN runs r ON r.id = t.run_id "
+        "WHERE r.id IN (SELECT id FROM runs WHERE finished IS NOT NULL ORDER BY id DESC LIMIT ?) "
+        "ORDER BY t.test_id, r.id");
     s.Bind(1, int64_t{runs > 0 ? runs : -1});
     Trends trends;
     while (s.Step()) {
-      trends[s.Text(0)].push_back({.run = s.Int(1), .run_uid = s.Text(2), .created = s.Text(3),
-                                   .commit = s.Text(4), .status = s.Text(5), .score = s.OptionalDouble(6)});
+      trends[s.Text(0)].push_back({.run = s.Int(1),
+                                   .run_uid = s.Text(2),
+                                   .created = s.Text(3),
+                                   .commit = s.Text(4),
+                                   .status = s.Text(5),
+                                   .score = s.OptionalDouble(6)});
     }
     return trends;
   } catch (const SqliteError& e) {
@@ -419,7 +502,9 @@ Trends History::LoadTrends(int runs) const {
 
 std::optional<int64_t> History::LatestFinishedRun(const std::string& exclude_uid) const {
   try {
-    SqliteStatement s(*db_, "SELECT id FROM runs WHERE finished IS NOT NULL AND uid <> ? ORDER BY id DESC LIMIT 1");
+    SqliteStatement s(
+        *db_,
+        "SELECT id FROM runs WHERE finished IS NOT NULL AND uid <> ? ORDER BY id DESC LIMIT 1");
     s.Bind(1, exclude_uid);
     if (s.Step()) return s.Int(0);
     return std::nullopt;
@@ -445,7 +530,8 @@ RunResult History::LoadRun(int64_t id) const {
     std::map<std::string, size_t> index;
     {
       SqliteStatement s(*db_,
-                        "SELECT test_id, body_region, subject_type, status, score, threshold, gated, wall_time_s, error "
+                        "SELECT test_id, body_region, subject_type, status, score, threshold, "
+                        "gated, wall_time_s, error "
                         "FROM test_results WHERE run_id = ? ORDER BY rowid");
       s.Bind(1, id);
       while (s.Step()) {
@@ -463,9 +549,10 @@ RunResult History::LoadRun(int64_t id) const {
         run.tests.push_back(std::move(c));
       }
     }
-    SqliteStatement s(*db_,
-                      "SELECT test_id, method, corridor, weight, score, parameters_hash, subscores, not_rated "
-                      "FROM rating_results WHERE run_id = ? ORDER BY test_id, position");
+    SqliteStatement s(
+        *db_,
+        "SELECT test_id, method, corridor, weight, score, parameters_hash, subscores, not_rated "
+        "FROM rating_results WHERE run_id = ? ORDER BY test_id, position");
     s.Bind(1, id);
     while (s.Step()) {
       const auto it = index.find(s.Text(0));

@@ -33,30 +33,30 @@ class SqliteError;
 
 // One run as `biofid history` lists it.
 struct HistoryRun {
-  int64_t id = 0;             // sequence number in this history file
-  std::string uid;            // RunResult::run_id
-  std::string created;        // ISO 8601 UTC
-  std::string finished;       // ISO 8601 UTC; empty: interrupted (or still running)
+  int64_t id = 0;        // sequence number in this history file
+  std::string uid;       // RunResult::run_id
+  std::string created;   // ISO 8601 UTC
+  std::string finished;  // ISO 8601 UTC; empty: interrupted (or still running)
   std::string commit;
   std::string biofid_version;
   std::string catalog;
   std::string parameter_set;
   std::string parameter_hash;
   std::string rating_hash;
-  double wall_time = 0;       // s
+  double wall_time = 0;  // s
   int tests = 0, passed = 0, failed = 0, not_rated = 0, errored = 0;
-  int recorded_tests = 0;     // test rows present (all of them for a finished run)
+  int recorded_tests = 0;       // test rows present (all of them for a finished run)
   std::optional<double> score;  // overall biofidelity score
   bool complete() const { return !finished.empty(); }
 };
 
 // One test's score in one past run.
 struct TrendPoint {
-  int64_t run = 0;            // HistoryRun::id
+  int64_t run = 0;  // HistoryRun::id
   std::string run_uid;
   std::string created;
   std::string commit;
-  std::string status;         // passed / failed / not_rated / errored
+  std::string status;  // passed / failed / not_rated / errored
   std::optional<double> score;
 };
 using Trends = std::map<std::string, std::vector<TrendPoint>>;  // per test id, oldest first

@@ -15,8 +15,12 @@ namespace {
 using validation::CaseResult;
 using validation::CaseStatus;
 
-constexpr GradeClass kClasses[] = {GradeClass::kExcellent, GradeClass::kGood,     GradeClass::kFair,
-                                   GradeClass::kPoor,      GradeClass::kNotRated, GradeClass::kErrored};
+constexpr GradeClass kClasses[] = {GradeClass::kExcellent,
+                                   GradeClass::kGood,
+                                   GradeClass::kFair,
+                                   GradeClass::kPoor,
+                                   GradeClass::kNotRated,
+                                   GradeClass::kErrored};
 
 // Okabe-Ito colours; every count is also written as a number, so colour is never the only cue.
 constexpr const char* kStyle = R"(
@@ -45,15 +49,20 @@ std::string CountsCells(const GradeCounts& c) {
     const int n = c.Of(g);
     h += fmt::format("<td class=\"n{}\">{}</td>", n ? std::string(" ") + GradeClassCss(g) : "", n);
   }
-  h += fmt::format("<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>", c.total(),
-                   c.below_threshold, ScoreText(c.score));
+  h += fmt::format("<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>",
+                   c.total(),
+                   c.below_threshold,
+                   ScoreText(c.score));
   // a stacked bar, with each part's count in its hover title
   h += "<td><div class=\"bar\">";
   for (GradeClass g : kClasses) {
     const int n = c.Of(g);
     if (n == 0) continue;
-    h += fmt::format("<span class=\"{}\" style=\"width:{:.1f}%\" title=\"{} {}\"></span>", GradeClassCss(g),
-                     100.0 * n / std::max(1, c.total()), n, GradeClassName(g));
+    h += fmt::format("<span class=\"{}\" style=\"width:{:.1f}%\" title=\"{} {}\"></span>",
+                     GradeClassCss(g),
+                     100.0 * n / std::max(1, c.total()),
+                     n,
+                     GradeClassName(g));
   }
   return h + "</div></td>";
 }
@@ -61,16 +70,25 @@ std::string CountsCells(const GradeCounts& c) {
 std::string OverviewHtml(const RunResult& run) {
   const Overview o = MakeOverview(run);
   std::string h = "<section id=\"overview\">\n<h2>Overview</h2>\n";
-  h += fmt::format("<p class=\"headline\">Overall biofidelity score: <b>{}</b>{} over {} rated of {} tests.</p>\n",
-                   ScoreText(o.all.counts.score),
-                   o.all.counts.score ? fmt::format(" ({})", validation::GradeOf(*o.all.counts.score)) : "",
-                   o.all.counts.total() - o.all.counts.not_rated - o.all.counts.errored, o.all.counts.total());
+  h += fmt::format(
+      "<p class=\"headline\">Overall biofidelity score: <b>{}</b>{} over {} rated of {} "
+      "tests.</p>\n",
+      ScoreText(o.all.counts.score),
+      o.all.counts.score ? fmt::format(" ({})", validation::GradeOf(*o.all.counts.score)) : "",
+      o.all.counts.total() - o.all.counts.not_rated - o.all.counts.errored,
+      o.all.counts.total());
   h += "<table class=\"overview\"><tr><th>body region</th><th>subjects</th>";
   for (GradeClass g : kClasses) h += fmt::format("<th>{}</th>", GradeClassName(g));
   h += "<th>tests</th><th>below threshold</th><th>mean score</th><th>grades</th></tr>\n";
-  auto row = [&](const OverviewRow& r, const std::string& region, const std::string& subjects, bool strong) {
-    h += fmt::format("<tr{}><td>{}</td><td>{}</td>{}</tr>\n", strong ? " style=\"font-weight:bold\"" : "",
-                     EscapeXml(region), EscapeXml(subjects), CountsCells(r.counts));
+  auto row = [&](const OverviewRow& r,
+                 const std::string& region,
+                 const std::string& subjects,
+                 bool strong) {
+    h += fmt::format("<tr{}><td>{}</td><td>{}</td>{}</tr>\n",
+                     strong ? " style=\"font-weight:bold\"" : "",
+                     EscapeXml(region),
+                     EscapeXml(subjects),
+                     CountsCells(r.counts));
   };
   for (const auto& r : o.rows) row(r, r.body_region, r.subject_type, false);
   if (o.rows.size() > 1) {
@@ -78,15 +96,19 @@ std::string OverviewHtml(const RunResult& run) {
     for (const auto& r : o.by_subject) row(r, "all", r.subject_type, false);
   }
   row(o.all, "all", "all", true);
-  h += "</table>\n<p class=\"meta\">Grades are the ISO/TS 18571 bands for every method: excellent &gt; 0.94, good "
-       "&gt; 0.80, fair &gt; 0.58, poor otherwise. The overall score is the mean score of the rated tests.</p>\n";
+  h += "</table>\n<p class=\"meta\">Grades are the ISO/TS 18571 bands for every method: excellent "
+       "&gt; 0.94, good "
+       "&gt; 0.80, fair &gt; 0.58, poor otherwise. The overall score is the mean score of the "
+       "rated tests.</p>\n";
   std::string errors;
   for (const auto& t : run.tests) {
     if (t.status == CaseStatus::kErrored) {
-      errors += fmt::format("<li><a href=\"#test-{0}\">{0}</a>: {1}</li>\n", EscapeXml(t.id), EscapeXml(t.error));
+      errors += fmt::format(
+          "<li><a href=\"#test-{0}\">{0}</a>: {1}</li>\n", EscapeXml(t.id), EscapeXml(t.error));
     }
   }
-  if (!errors.empty()) h += "<p class=\"error\">Errored tests:</p><ul class=\"errors\">\n" + errors + "</ul>\n";
+  if (!errors.empty())
+    h += "<p class=\"error\">Errored tests:</p><ul class=\"errors\">\n" + errors + "</ul>\n";
   return h + "</section>\n";
 }
 
@@ -95,40 +117,62 @@ std::string SparkSvg(const std::vector<TrendPoint>& points) {
   std::vector<std::pair<double, double>> xy;
   for (size_t i = 0; i < points.size(); ++i) {
     if (points[i].score) {
-      xy.emplace_back(2 + 86.0 * static_cast<double>(i) / static_cast<double>(std::max<size_t>(1, points.size() - 1)),
+      xy.emplace_back(2 + 86.0 * static_cast<double>(i) /
+                              static_cast<double>(std::max<size_t>(1, points.size() - 1)),
                       16 - 14 * std::clamp(*points[i].score, 0.0, 1.0));
     }
   }
   std::string line;
   for (const auto& [x, y] : xy) line += fmt::format("{:.1f},{:.1f} ", x, y);
-  std::string svg = "<svg class=\"spark\" width=\"90\" height=\"18\" viewBox=\"0 0 90 18\" role=\"img\" aria-label=\"score trend\">";
+  std::string svg =
+      "<svg class=\"spark\" width=\"90\" height=\"18\" viewBox=\"0 0 90 18\" role=\"img\" "
+      "aria-label=\"score trend\">";
   if (!xy.empty()) {
-    svg += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>"
-                       "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\"/>",
-                       line, kMeanColor, xy.back().first, xy.back().second, kModelColor);
+    svg += fmt::format(
+        "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>"
+        "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\"/>",
+        line,
+        kMeanColor,
+        xy.back().first,
+        xy.back().second,
+        kModelColor);
   }
   return svg + "</svg>";
 }
 
 std::string IndexHtml(const RunResult& run, const ReportOptions& options) {
-  std::string h = "<h2>Tests</h2>\n<table class=\"index\"><tr><th>test</th><th>region</th><th>subjects</th>"
-                  "<th>status</th><th>score</th><th>grade</th><th>threshold</th>";
+  std::string h =
+      "<h2>Tests</h2>\n<table class=\"index\"><tr><th>test</th><th>region</th><th>subjects</th>"
+      "<th>status</th><th>score</th><th>grade</th><th>threshold</th>";
   if (options.trends) h += "<th>trend</th><th>change</th>";
   h += "</tr>\n";
   static const std::vector<TrendPoint> kNone;
   for (const auto& t : run.tests) {
     const GradeClass g = ClassOf(t);
-    h += fmt::format("<tr><td><a href=\"#test-{0}\">{0}</a></td><td>{1}</td><td>{2}</td><td>{3}</td>"
-                     "<td class=\"n\">{4}</td><td><span class=\"grade {5}\">{6}</span></td><td class=\"n\">{7:.2f}{8}</td>",
-                     EscapeXml(t.id), EscapeXml(t.body_region), EscapeXml(t.subject_type),
-                     validation::StatusName(t.status), ScoreText(t.score), GradeClassCss(g), GradeClassName(g),
-                     t.gate.threshold, t.gate.enabled ? "" : " (not gated)");
+    h += fmt::format(
+        "<tr><td><a href=\"#test-{0}\">{0}</a></td><td>{1}</td><td>{2}</td><td>{3}</td>"
+        "<td class=\"n\">{4}</td><td><span class=\"grade {5}\">{6}</span></td><td "
+        "class=\"n\">{7:.2f}{8}</td>",
+        EscapeXml(t.id),
+        EscapeXml(t.body_region),
+        EscapeXml(t.subject_type),
+        validation::StatusName(t.status),
+        ScoreText(t.score),
+        GradeClassCss(g),
+        GradeClassName(g),
+        t.gate.threshold,
+        t.gate.enabled ? "" : " (not gated)");
     if (options.trends) {
       const auto it = options.trends->find(t.id);
-      const auto points = TrendWithCurrent(t, it == options.trends->end() ? kNone : it->second, run.run_id);
+      const auto points =
+          TrendWithCurrent(t, it == options.trends->end() ? kNone : it->second, run.run_id);
       const auto change = LastChange(points);
-      h += fmt::format("<td title=\"score over the last {} runs: {}\">{}</td><td class=\"n\">{}</td>", points.size(),
-                       Sparkline(points), SparkSvg(points), change ? DeltaText(*change) : "-");
+      h += fmt::format(
+          "<td title=\"score over the last {} runs: {}\">{}</td><td class=\"n\">{}</td>",
+          points.size(),
+          Sparkline(points),
+          SparkSvg(points),
+          change ? DeltaText(*change) : "-");
     }
     h += "</tr>\n";
   }
@@ -140,15 +184,25 @@ std::string IndexHtml(const RunResult& run, const ReportOptions& options) {
 std::string RenderHtmlReport(const RunResult& run, const ReportOptions& options) {
   std::string h =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>biofid quality report</title>\n<style>";
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>biofid "
+      "quality report</title>\n<style>";
   h += kStyle;
   h += "</style></head><body>\n<h1>biofid quality report</h1>\n";
-  h += fmt::format("<p class=\"meta\">{} · commit <code>{}</code> · biofid {} · parameter set {} (<code>{}</code>) · "
-                   "rating settings <code>{}</code> · catalog <code>{}</code> · {:.2f} s{}</p>\n",
-                   EscapeXml(run.created), EscapeXml(run.commit), EscapeXml(run.biofid_version),
-                   EscapeXml(run.parameter_set), EscapeXml(run.parameter_hash), RatingHash(run), EscapeXml(run.catalog),
-                   run.wall_time,
-                   options.history_file.empty() ? "" : " · history <code>" + EscapeXml(options.history_file) + "</code>");
+  h += fmt::format(
+      "<p class=\"meta\">{} · commit <code>{}</code> · biofid {} · parameter set {} "
+      "(<code>{}</code>) · "
+      "rating settings <code>{}</code> · catalog <code>{}</code> · {:.2f} s{}</p>\n",
+      EscapeXml(run.created),
+      EscapeXml(run.commit),
+      EscapeXml(run.biofid_version),
+      EscapeXml(run.parameter_set),
+      EscapeXml(run.parameter_hash),
+      RatingHash(run),
+      EscapeXml(run.catalog),
+      run.wall_time,
+      options.history_file.empty()
+          ? ""
+          : " · history <code>" + EscapeXml(options.history_file) + "</code>");
   h += OverviewHtml(run);
   h += IndexHtml(run, options);
   for (const auto& t : run.tests) h += RenderHtmlTestSection(t, options, run.run_id);
@@ -157,7 +211,9 @@ std::string RenderHtmlReport(const RunResult& run, const ReportOptions& options)
   return h;
 }
 
-void WriteHtmlReport(const RunResult& run, const std::filesystem::path& out_dir, const ReportOptions& options) {
+void WriteHtmlReport(const RunResult& run,
+                     const std::filesystem::path& out_dir,
+                     const ReportOptions& options) {
   WriteFileAtomically(out_dir / "index.html", RenderHtmlReport(run, options));
 }
 

@@ -26,10 +26,13 @@ struct ReportOptions {
 };
 
 std::string RenderHtmlReport(const RunResult& run, const ReportOptions& options = {});
-void WriteHtmlReport(const RunResult& run, const std::filesystem::path& out_dir, const ReportOptions& options = {});
+void WriteHtmlReport(const RunResult& run,
+                     const std::filesystem::path& out_dir,
+                     const ReportOptions& options = {});
 
 // One test's <section class="test" id="test-ID"> (reports/html_test_section.cc).
-std::string RenderHtmlTestSection(const validation::CaseResult& test, const ReportOptions& options,
+std::string RenderHtmlTestSection(const validation::CaseResult& test,
+                                  const ReportOptions& options,
                                   const std::string& run_id);
 
 }  // namespace biofid::reports

@@ -14,10 +14,14 @@ using validation::CaseStatus;
 
 const char* StatusClass(CaseStatus s) {
   switch (s) {
-    case CaseStatus::kPassed: return "passed";
-    case CaseStatus::kFailed: return "failed";
-    case CaseStatus::kNotRated: return "notrated";
-    case CaseStatus::kErrored: return "errored";
+    case CaseStatus::kPassed:
+      return "passed";
+    case CaseStatus::kFailed:
+      return "failed";
+    case CaseStatus::kNotRated:
+      return "notrated";
+    case CaseStatus::kErrored:
+      return "errored";
   }
   return "";
 }
@@ -32,13 +36,20 @@ std::string CitationHtml(const validation::Citation& c) {
   if (const std::string url = CitationLink(c); !url.empty()) {
     link = fmt::format(" <a href=\"{}\">{}</a>", EscapeXml(url), EscapeXml(CitationLinkText(c)));
   }
-  return fmt::format("{} ({}). {}. <i>{}</i>.{}", EscapeXml(AuthorsText(c)), c.year, EscapeXml(c.title),
-                     EscapeXml(c.venue), link);
+  return fmt::format("{} ({}). {}. <i>{}</i>.{}",
+                     EscapeXml(AuthorsText(c)),
+                     c.year,
+                     EscapeXml(c.title),
+                     EscapeXml(c.venue),
+                     link);
 }
 
 std::string ProcessingHtml(const CaseResult& t) {
-  if (t.processing.empty()) return "<p><b>Processing.</b> none: the responses are rated as simulated.</p>\n";
-  std::string h = "<p><b>Processing</b> (in this order, the same for every channel):</p><ol class=\"processing\">";
+  if (t.processing.empty())
+    return "<p><b>Processing.</b> none: the responses are rated as simulated.</p>\n";
+  std::string h =
+      "<p><b>Processing</b> (in this order, the same for every channel):</p><ol "
+      "class=\"processing\">";
   for (const auto& p : t.processing) {
     h += fmt::format("<li><b>{}</b>: {}", EscapeXml(p.name), EscapeXml(p.description));
     if (!p.parameters.empty()) h += fmt::format(" <code>{}</code>", EscapeXml(p.parameters));
@@ -50,25 +61,40 @@ std::string ProcessingHtml(const CaseResult& t) {
 std::string ScoreTableHtml(const CaseResult& t) {
   if (t.ratings.empty()) return "";
   std::string h =
-      "<table class=\"ratings\"><tr><th>method</th><th>corridor</th><th>weight</th><th>score</th><th>grade</th>"
+      "<table "
+      "class=\"ratings\"><tr><th>method</th><th>corridor</th><th>weight</th><th>score</"
+      "th><th>grade</th>"
       "<th>sub-scores</th><th>how</th></tr>\n";
   for (const auto& r : t.ratings) {
     if (!r.result) {
-      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{:g}</td><td colspan=\"4\">not rated: {}</td></tr>\n",
-                       EscapeXml(r.spec.method), EscapeXml(r.spec.corridor), r.spec.weight, EscapeXml(r.not_rated));
+      h += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{:g}</td><td colspan=\"4\">not rated: {}</td></tr>\n",
+          EscapeXml(r.spec.method),
+          EscapeXml(r.spec.corridor),
+          r.spec.weight,
+          EscapeXml(r.not_rated));
       continue;
     }
     std::string subs = "<table class=\"subscores\">";
     for (const auto& s : r.result->subscores) {
-      subs += fmt::format("<tr><td>{}</td><td>{:.4g}</td><td>{}</td></tr>", EscapeXml(s.name), s.value,
+      subs += fmt::format("<tr><td>{}</td><td>{:.4g}</td><td>{}</td></tr>",
+                          EscapeXml(s.name),
+                          s.value,
                           IsGradedSubscore(s) ? GradeBadge(s.value) : "");
     }
     subs += "</table>";
     std::string how = EscapeXml(r.result->summary);
     for (const auto& w : r.result->warnings) how += "<br><i>warning: " + EscapeXml(w) + "</i>";
-    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{:g}</td><td>{:.3f}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                     EscapeXml(r.spec.method), EscapeXml(r.spec.corridor), r.spec.weight, r.result->score,
-                     GradeBadge(r.result->score), subs, how);
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{:g}</td><td>{:.3f}</td><td>{}</td><td>{}</td><td>{}</td></"
+        "tr>\n",
+        EscapeXml(r.spec.method),
+        EscapeXml(r.spec.corridor),
+        r.spec.weight,
+        r.result->score,
+        GradeBadge(r.result->score),
+        subs,
+        how);
   }
   return h + "</table>\n";
 }
@@ -76,39 +102,54 @@ std::string ScoreTableHtml(const CaseResult& t) {
 std::string InjuryHtml(const CaseResult& t) {
   std::string h = "<h3>Injury criteria</h3>\n";
   if (t.injury_criteria.empty()) return h + "<p class=\"meta\">None computed for this test.</p>\n";
-  h += "<table class=\"injury\"><tr><th>criterion</th><th>value</th><th>limit</th><th>value / limit</th>"
+  h += "<table class=\"injury\"><tr><th>criterion</th><th>value</th><th>limit</th><th>value / "
+       "limit</th>"
        "<th>risk</th><th>source</th></tr>\n";
   for (const auto& k : t.injury_criteria) {
     std::string ratio = "-", limit = "-", risk = "-";
     if (k.limit) {
       limit = ValueWithUnit(*k.limit, k.unit);
-      if (*k.limit != 0) ratio = fmt::format("{:.2f}{}", k.value / *k.limit, k.value > *k.limit ? " (over)" : "");
+      if (*k.limit != 0)
+        ratio = fmt::format("{:.2f}{}", k.value / *k.limit, k.value > *k.limit ? " (over)" : "");
     }
     if (k.risk) risk = fmt::format("{:.1f} % {}", 100 * *k.risk, k.risk_of);
-    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", EscapeXml(k.name),
-                     EscapeXml(ValueWithUnit(k.value, k.unit)), EscapeXml(limit), EscapeXml(ratio), EscapeXml(risk),
-                     EscapeXml(k.source));
+    h +=
+        fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                    EscapeXml(k.name),
+                    EscapeXml(ValueWithUnit(k.value, k.unit)),
+                    EscapeXml(limit),
+                    EscapeXml(ratio),
+                    EscapeXml(risk),
+                    EscapeXml(k.source));
   }
   return h + "</table>\n";
 }
 
-std::string TrendHtml(const CaseResult& t, const ReportOptions& options, const std::string& run_id) {
+std::string TrendHtml(const CaseResult& t,
+                      const ReportOptions& options,
+                      const std::string& run_id) {
   std::string h = "<h3>Trend</h3>\n";
   if (!options.trends) {
-    return h + "<p class=\"meta\">No history given: <code>biofid report --history FILE</code> shows this test's "
-               "score over past runs.</p>\n";
+    return h +
+           "<p class=\"meta\">No history given: <code>biofid report --history FILE</code> shows "
+           "this test's "
+           "score over past runs.</p>\n";
   }
   const auto it = options.trends->find(t.id);
   static const std::vector<TrendPoint> kNone;
   const auto points = TrendWithCurrent(t, it == options.trends->end() ? kNone : it->second, run_id);
-  if (const auto plot = MakeTrendPlot(t, points, run_id)) h += "<div class=\"plots\">" + RenderSvg(*plot, 540, 220) + "</div>";
+  if (const auto plot = MakeTrendPlot(t, points, run_id))
+    h += "<div class=\"plots\">" + RenderSvg(*plot, 540, 220) + "</div>";
   std::string recent;
   const size_t from = points.size() > 6 ? points.size() - 6 : 0;
   for (size_t i = from; i < points.size(); ++i) {
-    recent += fmt::format("{}{} {}", i > from ? " → " : "", points[i].run, ScoreText(points[i].score));
+    recent +=
+        fmt::format("{}{} {}", i > from ? " → " : "", points[i].run, ScoreText(points[i].score));
   }
   const auto change = LastChange(points);
-  h += fmt::format("<p class=\"meta\">{} runs · last: {}{}</p>\n", points.size(), EscapeXml(recent),
+  h += fmt::format("<p class=\"meta\">{} runs · last: {}{}</p>\n",
+                   points.size(),
+                   EscapeXml(recent),
                    change ? " · change vs the previous run " + DeltaText(*change) : "");
   return h;
 }
@@ -116,15 +157,20 @@ std::string TrendHtml(const CaseResult& t, const ReportOptions& options, const s
 std::string ProvenanceHtml(const CaseResult& t) {
   std::string h = "<details><summary>Corridor data and provenance</summary><ul>\n";
   for (const auto& c : t.corridors) {
-    h += fmt::format("<li><b>{}</b> ({}): {}", EscapeXml(c.id), EscapeXml(c.kind), EscapeXml(c.description));
+    h += fmt::format(
+        "<li><b>{}</b> ({}): {}", EscapeXml(c.id), EscapeXml(c.kind), EscapeXml(c.description));
     if (!c.data_file.empty()) h += fmt::format("<br>File: <code>{}</code>", EscapeXml(c.data_file));
-    if (!c.construction.empty()) h += fmt::format("<br>Built by biofid: {}", EscapeXml(c.construction));
+    if (!c.construction.empty())
+      h += fmt::format("<br>Built by biofid: {}", EscapeXml(c.construction));
     if (c.provenance) {
       const auto& p = *c.provenance;
-      h += fmt::format("<br>Original: {}<br>Numbers from: {}", EscapeXml(p.original), EscapeXml(p.source.by));
+      h += fmt::format(
+          "<br>Original: {}<br>Numbers from: {}", EscapeXml(p.original), EscapeXml(p.source.by));
       if (!p.source.repository.empty()) {
-        h += fmt::format(", <code>{}</code> @ <code>{}</code>, <code>{}</code>", EscapeXml(p.source.repository),
-                         EscapeXml(p.source.commit.substr(0, 12)), EscapeXml(p.source.path));
+        h += fmt::format(", <code>{}</code> @ <code>{}</code>, <code>{}</code>",
+                         EscapeXml(p.source.repository),
+                         EscapeXml(p.source.commit.substr(0, 12)),
+                         EscapeXml(p.source.path));
       }
       h += fmt::format("<br>Licence: {}", EscapeXml(p.licence));
       if (!p.notes.empty()) h += fmt::format("<br>Notes: {}", EscapeXml(p.notes));
@@ -137,21 +183,40 @@ std::string ProvenanceHtml(const CaseResult& t) {
 
 }  // namespace
 
-std::string RenderHtmlTestSection(const CaseResult& t, const ReportOptions& options, const std::string& run_id) {
+std::string RenderHtmlTestSection(const CaseResult& t,
+                                  const ReportOptions& options,
+                                  const std::string& run_id) {
   std::string h = fmt::format(
-      "<section class=\"test\" id=\"test-{0}\" data-status=\"{2}\">\n<h2>{1} <span class=\"badge {2}\">{3}</span>{4}</h2>\n",
-      EscapeXml(t.id), EscapeXml(t.title), StatusClass(t.status), validation::StatusName(t.status),
+      "<section class=\"test\" id=\"test-{0}\" data-status=\"{2}\">\n<h2>{1} <span class=\"badge "
+      "{2}\">{3}</span>{4}</h2>\n",
+      EscapeXml(t.id),
+      EscapeXml(t.title),
+      StatusClass(t.status),
+      validation::StatusName(t.status),
       t.score ? " " + GradeBadge(*t.score) : "");
-  h += fmt::format("<p class=\"meta\"><code>{}</code> · {} · {} · model part <code>{}</code> ({}) · <code>{}</code></p>\n",
-                   EscapeXml(t.id), EscapeXml(t.body_region), EscapeXml(t.subject_type), EscapeXml(t.model_part),
-                   EscapeXml(t.model_state), EscapeXml(t.file));
+  h += fmt::format(
+      "<p class=\"meta\"><code>{}</code> · {} · {} · model part <code>{}</code> ({}) · "
+      "<code>{}</code></p>\n",
+      EscapeXml(t.id),
+      EscapeXml(t.body_region),
+      EscapeXml(t.subject_type),
+      EscapeXml(t.model_part),
+      EscapeXml(t.model_state),
+      EscapeXml(t.file));
   if (t.score) {
-    h += fmt::format("<p class=\"score\">Score <b>{:.3f}</b> ({}) · gate threshold {:.2f}{}{}</p>\n", *t.score,
-                     validation::GradeOf(*t.score), t.gate.threshold, t.gate.enabled ? "" : " (not gated)",
-                     t.status == CaseStatus::kFailed ? " · <b>below the threshold</b>" : "");
+    h +=
+        fmt::format("<p class=\"score\">Score <b>{:.3f}</b> ({}) · gate threshold {:.2f}{}{}</p>\n",
+                    *t.score,
+                    validation::GradeOf(*t.score),
+                    t.gate.threshold,
+                    t.gate.enabled ? "" : " (not gated)",
+                    t.status == CaseStatus::kFailed ? " · <b>below the threshold</b>" : "");
   }
-  if (!t.error.empty()) h += fmt::format("<p class=\"error\">Errored: {}</p>\n", EscapeXml(t.error));
-  h += fmt::format("<p><b>Citation.</b> {}</p>\n<p><b>Setup.</b> {}</p>\n", CitationHtml(t.citation), EscapeXml(t.setup));
+  if (!t.error.empty())
+    h += fmt::format("<p class=\"error\">Errored: {}</p>\n", EscapeXml(t.error));
+  h += fmt::format("<p><b>Citation.</b> {}</p>\n<p><b>Setup.</b> {}</p>\n",
+                   CitationHtml(t.citation),
+                   EscapeXml(t.setup));
   if (!t.notes.empty()) h += fmt::format("<p><b>Notes.</b> {}</p>\n", EscapeXml(t.notes));
   h += ProcessingHtml(t);
   h += "<div class=\"plots\">\n";

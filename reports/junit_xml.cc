@@ -21,12 +21,24 @@ std::string Xml(const std::string& text) {
   for (char c : text) {
     const auto u = static_cast<unsigned char>(c);
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\n': out += "&#10;"; break;
-      case '\t': out += "&#9;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
       default:
         if (u >= 0x20 || c == '\r') out += c;
     }
@@ -51,7 +63,9 @@ const validation::CorridorResult* CorridorOf(const CaseResult& t, const std::str
   return nullptr;
 }
 
-bool RatesChannel(const CaseResult& t, const validation::RatingOutcome& r, const std::string& channel) {
+bool RatesChannel(const CaseResult& t,
+                  const validation::RatingOutcome& r,
+                  const std::string& channel) {
   const auto* c = CorridorOf(t, r.spec.corridor);
   return c && (c->y == channel || c->x == channel);
 }
@@ -76,7 +90,8 @@ std::string TestCase(const CaseResult& t, const std::string& channel, double tim
       continue;
     }
     props += Property(key, fmt::format("{:.4f}", r.result->score));
-    for (const auto& s : r.result->subscores) props += Property(key + ":" + s.name, fmt::format("{:.6g}", s.value));
+    for (const auto& s : r.result->subscores)
+      props += Property(key + ":" + s.name, fmt::format("{:.6g}", s.value));
     sum += r.spec.weight * r.result->score;
     weights += r.spec.weight;
     rated.push_back(fmt::format("{} {:.3f}", key, r.result->score));
@@ -85,13 +100,18 @@ std::string TestCase(const CaseResult& t, const std::string& channel, double tim
 
   std::string body;
   if (t.status == CaseStatus::kErrored) {
-    body = fmt::format("      <failure type=\"errored\" message=\"{0}\">{0}</failure>\n", Xml("errored: " + t.error));
+    body = fmt::format("      <failure type=\"errored\" message=\"{0}\">{0}</failure>\n",
+                       Xml("errored: " + t.error));
   } else if (Gated(t) && !rated.empty()) {
     std::string on_channel;
     for (const auto& r : rated) on_channel += (on_channel.empty() ? "" : ", ") + r;
-    const std::string message = fmt::format("test score {:.3f} < gate threshold {:.3f} (this channel: {})", *t.score,
-                                            t.gate.threshold, on_channel);
-    body = fmt::format("      <failure type=\"below_threshold\" message=\"{0}\">{0}</failure>\n", Xml(message));
+    const std::string message =
+        fmt::format("test score {:.3f} < gate threshold {:.3f} (this channel: {})",
+                    *t.score,
+                    t.gate.threshold,
+                    on_channel);
+    body = fmt::format("      <failure type=\"below_threshold\" message=\"{0}\">{0}</failure>\n",
+                       Xml(message));
   } else if (t.status == CaseStatus::kNotRated) {
     std::string why = "not rated";
     for (const auto& r : t.ratings) {
@@ -102,9 +122,14 @@ std::string TestCase(const CaseResult& t, const std::string& channel, double tim
     }
     body = fmt::format("      <skipped message=\"{}\"/>\n", Xml(why));
   }
-  return fmt::format("    <testcase classname=\"{}\" name=\"{}\" time=\"{:.6f}\">\n      <properties>\n{}"
-                     "      </properties>\n{}    </testcase>\n",
-                     Xml(ClassName(t)), Xml(channel), time, props, body);
+  return fmt::format(
+      "    <testcase classname=\"{}\" name=\"{}\" time=\"{:.6f}\">\n      <properties>\n{}"
+      "      </properties>\n{}    </testcase>\n",
+      Xml(ClassName(t)),
+      Xml(channel),
+      time,
+      props,
+      body);
 }
 
 }  // namespace
@@ -112,7 +137,8 @@ std::string TestCase(const CaseResult& t, const std::string& channel, double tim
 std::vector<std::string> ReportedChannels(const CaseResult& t) {
   std::vector<std::string> out;
   auto add = [&](const std::string& name) {
-    if (name != "time" && !name.empty() && std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+    if (name != "time" && !name.empty() && std::find(out.begin(), out.end(), name) == out.end())
+      out.push_back(name);
   };
   for (const auto& c : t.corridors) {
     add(c.y);
@@ -150,15 +176,29 @@ std::string RenderJUnitXml(const RunResult& run) {
     skipped += s.skipped;
   }
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  xml += fmt::format("<testsuites name=\"biofid\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"{}\" time=\"{:.6f}\">\n",
-                     tests, failures, skipped, run.wall_time);
+  xml += fmt::format(
+      "<testsuites name=\"biofid\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"{}\" "
+      "time=\"{:.6f}\">\n",
+      tests,
+      failures,
+      skipped,
+      run.wall_time);
   for (const auto& [region, s] : suites) {
-    xml += fmt::format("  <testsuite name=\"biofid.{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"{}\" "
-                       "time=\"{:.6f}\" timestamp=\"{}\">\n    <properties>\n",
-                       Xml(region), s.tests, s.failures, s.skipped, s.time, Xml(run.created));
+    xml += fmt::format(
+        "  <testsuite name=\"biofid.{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"{}\" "
+        "time=\"{:.6f}\" timestamp=\"{}\">\n    <properties>\n",
+        Xml(region),
+        s.tests,
+        s.failures,
+        s.skipped,
+        s.time,
+        Xml(run.created));
     for (const auto& [k, v] : std::initializer_list<std::pair<const char*, std::string>>{
-             {"commit", run.commit}, {"parameter_set", run.parameter_set}, {"parameter_hash", run.parameter_hash},
-             {"rating_hash", RatingHash(run)}, {"run_id", run.run_id}}) {
+             {"commit", run.commit},
+             {"parameter_set", run.parameter_set},
+             {"parameter_hash", run.parameter_hash},
+             {"rating_hash", RatingHash(run)},
+             {"run_id", run.run_id}}) {
       xml += "  " + Property(k, v);
     }
     xml += "    </properties>\n" + s.cases + "  </testsuite>\n";

@@ -17,12 +17,24 @@ GradeCounts Count(const std::vector<const CaseResult*>& tests) {
   GradeCounts c;
   for (const CaseResult* t : tests) {
     switch (ClassOf(*t)) {
-      case GradeClass::kExcellent: ++c.excellent; break;
-      case GradeClass::kGood: ++c.good; break;
-      case GradeClass::kFair: ++c.fair; break;
-      case GradeClass::kPoor: ++c.poor; break;
-      case GradeClass::kNotRated: ++c.not_rated; break;
-      case GradeClass::kErrored: ++c.errored; break;
+      case GradeClass::kExcellent:
+        ++c.excellent;
+        break;
+      case GradeClass::kGood:
+        ++c.good;
+        break;
+      case GradeClass::kFair:
+        ++c.fair;
+        break;
+      case GradeClass::kPoor:
+        ++c.poor;
+        break;
+      case GradeClass::kNotRated:
+        ++c.not_rated;
+        break;
+      case GradeClass::kErrored:
+        ++c.errored;
+        break;
     }
     if (t->status == validation::CaseStatus::kFailed) ++c.below_threshold;
   }
@@ -44,31 +56,44 @@ GradeClass ClassOf(const CaseResult& t) {
 
 const char* GradeClassName(GradeClass g) {
   switch (g) {
-    case GradeClass::kExcellent: return "excellent";
-    case GradeClass::kGood: return "good";
-    case GradeClass::kFair: return "fair";
-    case GradeClass::kPoor: return "poor";
-    case GradeClass::kNotRated: return "not rated";
-    case GradeClass::kErrored: return "errored";
+    case GradeClass::kExcellent:
+      return "excellent";
+    case GradeClass::kGood:
+      return "good";
+    case GradeClass::kFair:
+      return "fair";
+    case GradeClass::kPoor:
+      return "poor";
+    case GradeClass::kNotRated:
+      return "not rated";
+    case GradeClass::kErrored:
+      return "errored";
   }
   return "";
 }
 
 const char* GradeClassCss(GradeClass g) {
   switch (g) {
-    case GradeClass::kExcellent: return "g-excellent";
-    case GradeClass::kGood: return "g-good";
-    case GradeClass::kFair: return "g-fair";
-    case GradeClass::kPoor: return "g-poor";
-    case GradeClass::kNotRated: return "g-notrated";
-    case GradeClass::kErrored: return "g-errored";
+    case GradeClass::kExcellent:
+      return "g-excellent";
+    case GradeClass::kGood:
+      return "g-good";
+    case GradeClass::kFair:
+      return "g-fair";
+    case GradeClass::kPoor:
+      return "g-poor";
+    case GradeClass::kNotRated:
+      return "g-notrated";
+    case GradeClass::kErrored:
+      return "g-errored";
   }
   return "";
 }
 
 bool IsGradedSubscore(const validation::SubScore& s) {
   if (!(s.value >= 0 && s.value <= 1)) return false;
-  for (std::string_view suffix : {"_s", "_ms", "_si", "_si2", "_samples", "_length", "_rank", "_count"}) {
+  for (std::string_view suffix :
+       {"_s", "_ms", "_si", "_si2", "_samples", "_length", "_rank", "_count"}) {
     if (EndsWith(s.name, suffix)) return false;
   }
   for (std::string_view word : {"deviation", "error", "correlation", "samples", "within_"}) {
@@ -79,12 +104,18 @@ bool IsGradedSubscore(const validation::SubScore& s) {
 
 int GradeCounts::Of(GradeClass g) const {
   switch (g) {
-    case GradeClass::kExcellent: return excellent;
-    case GradeClass::kGood: return good;
-    case GradeClass::kFair: return fair;
-    case GradeClass::kPoor: return poor;
-    case GradeClass::kNotRated: return not_rated;
-    case GradeClass::kErrored: return errored;
+    case GradeClass::kExcellent:
+      return excellent;
+    case GradeClass::kGood:
+      return good;
+    case GradeClass::kFair:
+      return fair;
+    case GradeClass::kPoor:
+      return poor;
+    case GradeClass::kNotRated:
+      return not_rated;
+    case GradeClass::kErrored:
+      return errored;
   }
   return 0;
 }

@@ -21,8 +21,8 @@ namespace biofid::reports {
 // What a test counts as in the overview.
 enum class GradeClass { kExcellent, kGood, kFair, kPoor, kNotRated, kErrored };
 GradeClass ClassOf(const validation::CaseResult& test);
-const char* GradeClassName(GradeClass g);   // "excellent", ..., "not rated", "errored"
-const char* GradeClassCss(GradeClass g);    // CSS class: "g-excellent", ...
+const char* GradeClassName(GradeClass g);  // "excellent", ..., "not rated", "errored"
+const char* GradeClassCss(GradeClass g);   // CSS class: "g-excellent", ...
 
 // Whether a sub-score is a score in [0, 1] that has a grade, rather than a diagnostic value
 // (sample counts, shifts in seconds, SI peak values, deviations, flags). Sub-scores say which
@@ -32,8 +32,8 @@ bool IsGradedSubscore(const validation::SubScore& s);
 
 struct GradeCounts {
   int excellent = 0, good = 0, fair = 0, poor = 0, not_rated = 0, errored = 0;
-  int below_threshold = 0;       // gated tests whose score misses the threshold
-  std::optional<double> score;   // mean score of the rated tests
+  int below_threshold = 0;      // gated tests whose score misses the threshold
+  std::optional<double> score;  // mean score of the rated tests
   int total() const { return excellent + good + fair + poor + not_rated + errored; }
   int Of(GradeClass g) const;
 };

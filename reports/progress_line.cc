@@ -24,8 +24,14 @@ std::string Outcome(const validation::CaseResult& r) {
 
 std::string FormatProgressStatus(const ProgressState& s, double elapsed_s, size_t width) {
   const int digits = static_cast<int>(std::to_string(s.total).size());
-  std::string line = fmt::format("[{:>{}}/{}] {} done · {} running · {} failed · {:.1f} s", s.done, digits, s.total,
-                                 s.done, s.running, s.failed, elapsed_s);
+  std::string line = fmt::format("[{:>{}}/{}] {} done · {} running · {} failed · {:.1f} s",
+                                 s.done,
+                                 digits,
+                                 s.total,
+                                 s.done,
+                                 s.running,
+                                 s.failed,
+                                 elapsed_s);
   if (!s.running_ids.empty()) {
     line += " · running ";
     bool first = true;
@@ -50,9 +56,16 @@ std::string FormatProgressStatus(const ProgressState& s, double elapsed_s, size_
 
 std::string FormatProgressPlain(const validation::ProgressEvent& e, double elapsed_s) {
   std::string what = e.result ? Outcome(*e.result) : "started";
-  if (e.result && e.result->status == validation::CaseStatus::kErrored) what += ": " + e.result->error;
-  return fmt::format("[{}/{}] {}: {} ({} failed, {} running, {:.1f} s)", e.done, e.total, e.id, what, e.failed,
-                     e.running, elapsed_s);
+  if (e.result && e.result->status == validation::CaseStatus::kErrored)
+    what += ": " + e.result->error;
+  return fmt::format("[{}/{}] {}: {} ({} failed, {} running, {:.1f} s)",
+                     e.done,
+                     e.total,
+                     e.id,
+                     what,
+                     e.failed,
+                     e.running,
+                     elapsed_s);
 }
 
 size_t TerminalWidth(int fd) {
@@ -83,7 +96,8 @@ void ProgressLine::Update(const validation::ProgressEvent& e) {
     return;
   }
   if (e.kind == validation::ProgressEvent::kFinished && e.result &&
-      (e.result->status == validation::CaseStatus::kFailed || e.result->status == validation::CaseStatus::kErrored)) {
+      (e.result->status == validation::CaseStatus::kFailed ||
+       e.result->status == validation::CaseStatus::kErrored)) {
     // failures stay on screen above the status line
     std::string what = Outcome(*e.result);
     if (e.result->status == validation::CaseStatus::kErrored) what += ": " + e.result->error;
@@ -107,7 +121,8 @@ void ProgressLine::Finish() {
 }
 
 void ProgressLine::Draw() {
-  std::fprintf(out_, "%s%s", kClearLine, FormatProgressStatus(state_, Since(start_), width_).c_str());
+  std::fprintf(
+      out_, "%s%s", kClearLine, FormatProgressStatus(state_, Since(start_), width_).c_str());
   std::fflush(out_);
   drawn_ = true;
 }

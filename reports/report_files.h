@@ -23,7 +23,9 @@ struct ReportFiles {
 };
 
 // `junit` empty: out_dir / "junit.xml".
-ReportFiles WriteReport(const RunResult& run, const std::filesystem::path& out_dir, const ReportOptions& options = {},
+ReportFiles WriteReport(const RunResult& run,
+                        const std::filesystem::path& out_dir,
+                        const ReportOptions& options = {},
                         const std::filesystem::path& junit = {});
 
 }  // namespace biofid::reports

@@ -8,7 +8,9 @@
 
 namespace biofid::reports {
 
-std::string ScoreText(const std::optional<double>& score) { return score ? fmt::format("{:.3f}", *score) : "-"; }
+std::string ScoreText(const std::optional<double>& score) {
+  return score ? fmt::format("{:.3f}", *score) : "-";
+}
 
 std::string DeltaText(double delta) {
   if (std::abs(delta) < 0.0005) return "±0.000";

@@ -18,10 +18,18 @@ StatusCounts CountStatuses(const std::vector<validation::CaseResult>& tests) {
   StatusCounts n;
   for (const auto& t : tests) {
     switch (t.status) {
-      case validation::CaseStatus::kPassed: ++n.passed; break;
-      case validation::CaseStatus::kFailed: ++n.failed; break;
-      case validation::CaseStatus::kNotRated: ++n.not_rated; break;
-      case validation::CaseStatus::kErrored: ++n.errored; break;
+      case validation::CaseStatus::kPassed:
+        ++n.passed;
+        break;
+      case validation::CaseStatus::kFailed:
+        ++n.failed;
+        break;
+      case validation::CaseStatus::kNotRated:
+        ++n.not_rated;
+        break;
+      case validation::CaseStatus::kErrored:
+        ++n.errored;
+        break;
     }
   }
   return n;
@@ -84,7 +92,9 @@ std::string RatingHash(const RunResult& run) {
   return HashHex(canonical);
 }
 
-RunResult MakeRunHeader(const std::string& run_id, const std::string& catalog_dir, const std::string& parameter_set,
+RunResult MakeRunHeader(const std::string& run_id,
+                        const std::string& catalog_dir,
+                        const std::string& parameter_set,
                         const std::string& parameter_set_file) {
   RunResult run;
   run.run_id = run_id;
@@ -97,9 +107,12 @@ RunResult MakeRunHeader(const std::string& run_id, const std::string& catalog_di
   return run;
 }
 
-RunResult MakeRunResult(validation::RunOutcome outcome, const validation::Catalog& catalog,
-                        const std::string& catalog_dir, const std::string& parameter_set_file) {
-  RunResult run = MakeRunHeader(MakeRunId(), catalog_dir, outcome.parameter_set, parameter_set_file);
+RunResult MakeRunResult(validation::RunOutcome outcome,
+                        const validation::Catalog& catalog,
+                        const std::string& catalog_dir,
+                        const std::string& parameter_set_file) {
+  RunResult run =
+      MakeRunHeader(MakeRunId(), catalog_dir, outcome.parameter_set, parameter_set_file);
   run.parameter_hash = outcome.parameter_hash;
   for (const auto& [model, values] : outcome.parameters) {
     const auto& table = catalog.body_models.at(model)->parameters;

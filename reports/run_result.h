@@ -24,8 +24,8 @@ struct ParameterValue {
 
 struct RunResult {
   int schema_version = kResultsSchemaVersion;
-  std::string run_id;         // unique per run (MakeRunId); empty in files written before it
-                              // existed. The history and the report's trends match runs by it.
+  std::string run_id;  // unique per run (MakeRunId); empty in files written before it
+                       // existed. The history and the report's trends match runs by it.
   std::string biofid_version;
   std::string commit;
   std::string created;        // ISO 8601 UTC
@@ -34,7 +34,7 @@ struct RunResult {
   std::string parameter_set_file;
   std::string parameter_hash;
   std::map<std::string, std::vector<ParameterValue>> parameters;  // per body model
-  double wall_time = 0;       // s
+  double wall_time = 0;                                           // s
   std::vector<validation::CaseResult> tests;
 };
 
@@ -45,12 +45,16 @@ struct StatusCounts {
 StatusCounts CountStatuses(const std::vector<validation::CaseResult>& tests);
 
 // The record of a finished run: the outcome plus what identifies the code and the inputs.
-RunResult MakeRunResult(validation::RunOutcome outcome, const validation::Catalog& catalog,
-                        const std::string& catalog_dir, const std::string& parameter_set_file);
+RunResult MakeRunResult(validation::RunOutcome outcome,
+                        const validation::Catalog& catalog,
+                        const std::string& catalog_dir,
+                        const std::string& parameter_set_file);
 
 // What identifies a run before it has run (the history records it first): everything of
 // MakeRunResult but the outcome. The parameter hash follows with the outcome.
-RunResult MakeRunHeader(const std::string& run_id, const std::string& catalog_dir, const std::string& parameter_set,
+RunResult MakeRunHeader(const std::string& run_id,
+                        const std::string& catalog_dir,
+                        const std::string& parameter_set,
                         const std::string& parameter_set_file);
 
 // The current time as ISO 8601 UTC, e.g. "2026-12-13T05:19:43Z".

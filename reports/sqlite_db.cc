@@ -15,11 +15,16 @@ namespace {
 
 }  // namespace
 
-bool SqliteError::busy() const { return primary_code() == SQLITE_BUSY || primary_code() == SQLITE_LOCKED; }
-bool SqliteError::corrupt() const { return primary_code() == SQLITE_CORRUPT || primary_code() == SQLITE_NOTADB; }
+bool SqliteError::busy() const {
+  return primary_code() == SQLITE_BUSY || primary_code() == SQLITE_LOCKED;
+}
+bool SqliteError::corrupt() const {
+  return primary_code() == SQLITE_CORRUPT || primary_code() == SQLITE_NOTADB;
+}
 
 SqliteDb::SqliteDb(const std::filesystem::path& path, Mode mode, int busy_timeout_ms) {
-  const int flags = mode == kReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  const int flags =
+      mode == kReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     const int code = db_ ? sqlite3_extended_errcode(db_) : rc;
@@ -55,17 +60,20 @@ SqliteStatement::SqliteStatement(const SqliteDb& db, std::string_view sql) : db_
 SqliteStatement::~SqliteStatement() { sqlite3_finalize(stmt_); }
 
 SqliteStatement& SqliteStatement::Bind(int index, int64_t value) {
-  if (const int rc = sqlite3_bind_int64(stmt_, index, value); rc != SQLITE_OK) Fail(db_, rc, "bind");
+  if (const int rc = sqlite3_bind_int64(stmt_, index, value); rc != SQLITE_OK)
+    Fail(db_, rc, "bind");
   return *this;
 }
 
 SqliteStatement& SqliteStatement::Bind(int index, double value) {
-  if (const int rc = sqlite3_bind_double(stmt_, index, value); rc != SQLITE_OK) Fail(db_, rc, "bind");
+  if (const int rc = sqlite3_bind_double(stmt_, index, value); rc != SQLITE_OK)
+    Fail(db_, rc, "bind");
   return *this;
 }
 
 SqliteStatement& SqliteStatement::Bind(int index, std::string_view value) {
-  const int rc = sqlite3_bind_text(stmt_, index, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT);
+  const int rc = sqlite3_bind_text(
+      stmt_, index, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT);
   if (rc != SQLITE_OK) Fail(db_, rc, "bind");
   return *this;
 }
@@ -94,7 +102,9 @@ void SqliteStatement::Reset() {
   sqlite3_clear_bindings(stmt_);
 }
 
-bool SqliteStatement::IsNull(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
+bool SqliteStatement::IsNull(int column) const {
+  return sqlite3_column_type(stmt_, column) == SQLITE_NULL;
+}
 int64_t SqliteStatement::Int(int column) const { return sqlite3_column_int64(stmt_, column); }
 double SqliteStatement::Double(int column) const { return sqlite3_column_double(stmt_, column); }
 
@@ -106,7 +116,8 @@ std::optional<double> SqliteStatement::OptionalDouble(int column) const {
 std::string SqliteStatement::Text(int column) const {
   const auto* text = sqlite3_column_text(stmt_, column);
   if (!text) return {};
-  return {reinterpret_cast<const char*>(text), static_cast<size_t>(sqlite3_column_bytes(stmt_, column))};
+  return {reinterpret_cast<const char*>(text),
+          static_cast<size_t>(sqlite3_column_bytes(stmt_, column))};
 }
 
 SqliteTransaction::SqliteTransaction(SqliteDb* db) : db_(db) { db_->Exec("BEGIN IMMEDIATE"); }

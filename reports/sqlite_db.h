@@ -25,7 +25,7 @@ namespace biofid::reports {
 class SqliteError : public std::runtime_error {
  public:
   SqliteError(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
-  int code() const { return code_; }              // extended result code
+  int code() const { return code_; }  // extended result code
   int primary_code() const { return code_ & 0xff; }
   bool busy() const;     // locked by another connection (SQLITE_BUSY / SQLITE_LOCKED)
   bool corrupt() const;  // SQLITE_CORRUPT or SQLITE_NOTADB

@@ -134,11 +134,20 @@ std::string EscapeXml(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -175,52 +184,92 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
   auto Y = [&](double y) { return top + ph - (y - yr.lo) / (yr.hi - yr.lo) * ph; };
 
   std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" data-kind=\"{}\" width=\"{}\" height=\"{}\" "
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" data-kind=\"{}\" width=\"{}\" "
+      "height=\"{}\" "
       "viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"{}\">\n",
-      EscapeXml(plot.kind), width, height, width, height, EscapeXml(plot.title));
+      EscapeXml(plot.kind),
+      width,
+      height,
+      width,
+      height,
+      EscapeXml(plot.title));
   // a title longer than the plot is cut; the whole title is the SVG's <title> (hover) and label
-  svg += fmt::format("<title>{}</title><text x=\"{}\" y=\"16\" font-size=\"13\" font-weight=\"bold\">{}</text>\n",
-                     EscapeXml(plot.title), left, EscapeXml(CutText(plot.title, static_cast<size_t>((width - left) / 8.2))));
+  svg += fmt::format(
+      "<title>{}</title><text x=\"{}\" y=\"16\" font-size=\"13\" font-weight=\"bold\">{}</text>\n",
+      EscapeXml(plot.title),
+      left,
+      EscapeXml(CutText(plot.title, static_cast<size_t>((width - left) / 8.2))));
   // grid and ticks, attributes shared through groups
   const double xs = NiceStep(xr.hi - xr.lo, 5), ys = NiceStep(yr.hi - yr.lo, 5);
   std::string grid, xticks, yticks;
   for (double v = xr.lo; v <= xr.hi + 1e-9 * xs; v += xs) {
     grid += fmt::format("<path d=\"M{:.1f} {:.1f}V{:.1f}\"/>", X(v), top, top + ph);
-    xticks += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", X(v), top + ph + 14, FormatTick(v, xs));
+    xticks += fmt::format(
+        "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", X(v), top + ph + 14, FormatTick(v, xs));
   }
   for (double v = yr.lo; v <= yr.hi + 1e-9 * ys; v += ys) {
     grid += fmt::format("<path d=\"M{:.1f} {:.1f}H{:.1f}\"/>", left, Y(v), left + pw);
-    yticks += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", left - 4, Y(v) + 4, FormatTick(v, ys));
+    yticks += fmt::format(
+        "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", left - 4, Y(v) + 4, FormatTick(v, ys));
   }
-  svg += fmt::format("<g stroke=\"#e5e5e5\">{}</g>\n<g font-size=\"11\" text-anchor=\"middle\">{}</g>\n"
-                     "<g font-size=\"11\" text-anchor=\"end\">{}</g>\n",
-                     grid, xticks, yticks);
-  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", left, top, pw, ph);
-  svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\n",
-                     left + pw / 2, height - 8, EscapeXml(plot.x_label));
-  svg += fmt::format("<text x=\"14\" y=\"{:.1f}\" font-size=\"12\" text-anchor=\"middle\" "
-                     "transform=\"rotate(-90 14 {:.1f})\">{}</text>\n",
-                     top + ph / 2, top + ph / 2, EscapeXml(plot.y_label));
+  svg += fmt::format(
+      "<g stroke=\"#e5e5e5\">{}</g>\n<g font-size=\"11\" text-anchor=\"middle\">{}</g>\n"
+      "<g font-size=\"11\" text-anchor=\"end\">{}</g>\n",
+      grid,
+      xticks,
+      yticks);
+  svg += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n",
+      left,
+      top,
+      pw,
+      ph);
+  svg +=
+      fmt::format("<text x=\"{:.1f}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\n",
+                  left + pw / 2,
+                  height - 8,
+                  EscapeXml(plot.x_label));
+  svg += fmt::format(
+      "<text x=\"14\" y=\"{:.1f}\" font-size=\"12\" text-anchor=\"middle\" "
+      "transform=\"rotate(-90 14 {:.1f})\">{}</text>\n",
+      top + ph / 2,
+      top + ph / 2,
+      EscapeXml(plot.y_label));
   // content, clipped to the plot area
   const std::string clip = "clip-" + plot.id;
-  svg += fmt::format("<clipPath id=\"{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3}\" height=\"{4}\"/></clipPath>\n"
-                     "<g clip-path=\"url(#{0})\">\n",
-                     EscapeXml(clip), left, top, pw, ph);
+  svg += fmt::format(
+      "<clipPath id=\"{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3}\" height=\"{4}\"/></clipPath>\n"
+      "<g clip-path=\"url(#{0})\">\n",
+      EscapeXml(clip),
+      left,
+      top,
+      pw,
+      ph);
   for (const auto& p : plot.polygons) {
     PathData d;
     for (size_t i : PolygonIndices(p.points.size(), kDisplayPoints)) {
       const auto& [x, y] = p.points[i];
       if (std::isfinite(x) && std::isfinite(y)) d.Add(X(x), Y(y));
     }
-    svg += fmt::format("<path class=\"area\" d=\"{}z\" fill=\"{}\" fill-opacity=\"{}\" stroke=\"{}\" stroke-width=\"0.8\"/>\n",
-                       d.text(), p.color, p.opacity, p.color);
+    svg += fmt::format(
+        "<path class=\"area\" d=\"{}z\" fill=\"{}\" fill-opacity=\"{}\" stroke=\"{}\" "
+        "stroke-width=\"0.8\"/>\n",
+        d.text(),
+        p.color,
+        p.opacity,
+        p.color);
   }
   for (const auto& b : plot.error_bars) {
     for (size_t i = 0; i < b.x.size(); ++i) {
       const double x = X(b.x[i]);
-      svg += fmt::format("<path d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}h8M{3:.1f},{2:.1f}h8\" stroke=\"{4}\" "
-                         "stroke-width=\"1.5\" fill=\"none\"/>\n",
-                         x, Y(b.low[i]), Y(b.high[i]), x - 4, b.color);
+      svg += fmt::format(
+          "<path d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}h8M{3:.1f},{2:.1f}h8\" stroke=\"{4}\" "
+          "stroke-width=\"1.5\" fill=\"none\"/>\n",
+          x,
+          Y(b.low[i]),
+          Y(b.high[i]),
+          x - 4,
+          b.color);
     }
   }
   for (const auto& s : plot.series) {
@@ -229,18 +278,28 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
       for (size_t i : DisplayIndices(s.y, s.max_points)) {
         if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) d.Add(X(s.x[i]), Y(s.y[i]));
       }
-      svg += fmt::format("<path class=\"line\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-opacity=\"{}\"{}/>\n",
-                         d.text(), s.color, s.width, s.opacity, s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+      svg += fmt::format(
+          "<path class=\"line\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" "
+          "stroke-opacity=\"{}\"{}/>\n",
+          d.text(),
+          s.color,
+          s.width,
+          s.opacity,
+          s.dashed ? " stroke-dasharray=\"6 4\"" : "");
     }
     if (s.markers) {
       svg += fmt::format("<g fill=\"{}\">", s.color);
       for (size_t i = 0; i < s.x.size(); ++i) {
         if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
         if (i < s.point_titles.size()) {
-          svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"><title>{}</title></circle>", X(s.x[i]),
-                             Y(s.y[i]), EscapeXml(s.point_titles[i]));
+          svg += fmt::format(
+              "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"><title>{}</title></circle>",
+              X(s.x[i]),
+              Y(s.y[i]),
+              EscapeXml(s.point_titles[i]));
         } else {
-          svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"/>", X(s.x[i]), Y(s.y[i]));
+          svg +=
+              fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"/>", X(s.x[i]), Y(s.y[i]));
         }
       }
       svg += "</g>\n";
@@ -252,28 +311,56 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
   const double lx = left + pw + 10;
   for (const auto& p : plot.polygons) {
     if (p.label.empty()) continue;
-    svg += fmt::format("<rect x=\"{}\" y=\"{:.1f}\" width=\"18\" height=\"10\" fill=\"{}\" fill-opacity=\"{}\"/>"
-                       "<text x=\"{}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n",
-                       lx, ly - 8, p.color, p.opacity, lx + 22, ly + 1, EscapeXml(p.label));
+    svg += fmt::format(
+        "<rect x=\"{}\" y=\"{:.1f}\" width=\"18\" height=\"10\" fill=\"{}\" fill-opacity=\"{}\"/>"
+        "<text x=\"{}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n",
+        lx,
+        ly - 8,
+        p.color,
+        p.opacity,
+        lx + 22,
+        ly + 1,
+        EscapeXml(p.label));
     ly += 16;
   }
   for (const auto& b : plot.error_bars) {
     if (b.label.empty()) continue;
-    svg += fmt::format("<path d=\"M{0},{1:.1f}v10M{2},{1:.1f}h8M{2},{3:.1f}h8\" stroke=\"{4}\" stroke-width=\"1.5\"/>"
-                       "<text x=\"{5}\" y=\"{6:.1f}\" font-size=\"11\">{7}</text>\n",
-                       lx + 9, ly - 8, lx + 5, ly + 2, b.color, lx + 22, ly + 1, EscapeXml(b.label));
+    svg += fmt::format(
+        "<path d=\"M{0},{1:.1f}v10M{2},{1:.1f}h8M{2},{3:.1f}h8\" stroke=\"{4}\" "
+        "stroke-width=\"1.5\"/>"
+        "<text x=\"{5}\" y=\"{6:.1f}\" font-size=\"11\">{7}</text>\n",
+        lx + 9,
+        ly - 8,
+        lx + 5,
+        ly + 2,
+        b.color,
+        lx + 22,
+        ly + 1,
+        EscapeXml(b.label));
     ly += 16;
   }
   for (const auto& s : plot.series) {
     if (!s.in_legend || s.label.empty()) continue;
     if (s.line) {
-      svg += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"{}\" "
-                         "stroke-opacity=\"{}\"{}/>",
-                         lx, ly - 3, lx + 18, ly - 3, s.color, s.width, s.opacity,
-                         s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+      svg += fmt::format(
+          "<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"{}\" "
+          "stroke-opacity=\"{}\"{}/>",
+          lx,
+          ly - 3,
+          lx + 18,
+          ly - 3,
+          s.color,
+          s.width,
+          s.opacity,
+          s.dashed ? " stroke-dasharray=\"6 4\"" : "");
     }
-    if (s.markers) svg += fmt::format("<circle cx=\"{}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"/>", lx + 9, ly - 3, s.color);
-    svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n", lx + 22, ly + 1, EscapeXml(s.label));
+    if (s.markers)
+      svg += fmt::format(
+          "<circle cx=\"{}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"/>", lx + 9, ly - 3, s.color);
+    svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n",
+                       lx + 22,
+                       ly + 1,
+                       EscapeXml(s.label));
     ly += 16;
   }
   svg += "</svg>\n";

@@ -20,11 +20,11 @@
 
 namespace biofid::reports {
 
-inline constexpr const char* kModelColor = "#D55E00";     // vermillion
-inline constexpr const char* kCorridorFill = "#56B4E9";   // sky blue
-inline constexpr const char* kMeanColor = "#0072B2";      // blue
-inline constexpr const char* kSpecimenColor = "#999999";  // grey
-inline constexpr const char* kTargetColor = "#009E73";    // bluish green
+inline constexpr const char* kModelColor = "#D55E00";      // vermillion
+inline constexpr const char* kCorridorFill = "#56B4E9";    // sky blue
+inline constexpr const char* kMeanColor = "#0072B2";       // blue
+inline constexpr const char* kSpecimenColor = "#999999";   // grey
+inline constexpr const char* kTargetColor = "#009E73";     // bluish green
 inline constexpr const char* kThresholdColor = "#000000";  // black, dashed
 
 // Points per line shown by default: a 350 px wide plot cannot show more.

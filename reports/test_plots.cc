@@ -33,32 +33,48 @@ double FactorOf(const std::string& unit, const Dimension& dimension) {
   return u.ok() ? u.unit->factor : 1.0;
 }
 
-std::string UnitLabel(const std::string& name, const std::string& unit, const Dimension& dimension) {
-  const std::string shown = unit.empty() || !ParseUnit(unit, dimension).ok() ? dimension.SiUnit() : unit;
+std::string UnitLabel(const std::string& name,
+                      const std::string& unit,
+                      const Dimension& dimension) {
+  const std::string shown =
+      unit.empty() || !ParseUnit(unit, dimension).ok() ? dimension.SiUnit() : unit;
   return shown == "1" ? name : fmt::format("{} [{}]", name, shown);
 }
 
 void AddSpecimens(const corridors::SpecimenSet& set, const Axis& ax, const Axis& ay, Plot* p) {
   bool first = true;
   for (const auto& s : set.curves) {
-    p->series.push_back({.x = Scaled(s.x, ax.factor), .y = Scaled(s.y, ay.factor), .label = "PMHS / volunteers",
-                         .color = kSpecimenColor, .width = 1, .dashed = false, .opacity = 0.55,
-                         .in_legend = first, .max_points = kDisplayPoints / 2});
+    p->series.push_back({.x = Scaled(s.x, ax.factor),
+                         .y = Scaled(s.y, ay.factor),
+                         .label = "PMHS / volunteers",
+                         .color = kSpecimenColor,
+                         .width = 1,
+                         .dashed = false,
+                         .opacity = 0.55,
+                         .in_legend = first,
+                         .max_points = kDisplayPoints / 2});
     first = false;
   }
 }
 
-void AddModel(const CaseResult& t, const CorridorResult& c, const Axis& ax, const Axis& ay, Plot* p) {
+void AddModel(
+    const CaseResult& t, const CorridorResult& c, const Axis& ax, const Axis& ay, Plot* p) {
   const auto* y = FindChannel(t, c.y);
   const auto* x = c.x == "time" ? y : FindChannel(t, c.x);
   if (!x || !y) return;
   const auto& xs = c.x == "time" ? y->response.time : x->response.value;
-  p->series.push_back({.x = Scaled(xs, ax.factor), .y = Scaled(y->response.value, ay.factor), .label = "model",
-                       .color = kModelColor, .width = 2});
+  p->series.push_back({.x = Scaled(xs, ax.factor),
+                       .y = Scaled(y->response.value, ay.factor),
+                       .label = "model",
+                       .color = kModelColor,
+                       .width = 2});
 }
 
 // The response over time (with the target box when the peak has a time) for a peak target.
-void AddPeakTarget(const CaseResult& t, const CorridorResult& c, const corridors::PeakTarget& k, const Axis& ay,
+void AddPeakTarget(const CaseResult& t,
+                   const CorridorResult& c,
+                   const corridors::PeakTarget& k,
+                   const Axis& ay,
                    Plot* p) {
   const auto* y = FindChannel(t, c.y);
   double t0 = 0, t1 = 0.1;
@@ -73,37 +89,54 @@ void AddPeakTarget(const CaseResult& t, const CorridorResult& c, const corridors
   }
   const double lo = (k.mean - k.sd) / ay.factor, hi = (k.mean + k.sd) / ay.factor;
   p->polygons.push_back({.points = {{t0 * 1e3, lo}, {t1 * 1e3, lo}, {t1 * 1e3, hi}, {t0 * 1e3, hi}},
-                         .color = kCorridorFill, .opacity = 0.35, .label = "peak target ±1 SD"});
+                         .color = kCorridorFill,
+                         .opacity = 0.35,
+                         .label = "peak target ±1 SD"});
   if (y) {
-    p->series.push_back({.x = Scaled(y->response.time, 1e-3), .y = Scaled(y->response.value, ay.factor),
-                         .label = "model", .color = kModelColor, .width = 2});
+    p->series.push_back({.x = Scaled(y->response.time, 1e-3),
+                         .y = Scaled(y->response.value, ay.factor),
+                         .label = "model",
+                         .color = kModelColor,
+                         .width = 2});
   }
 }
 
-Plot CorridorPlot(const CaseResult& t, const CorridorResult& c, const std::vector<const CorridorResult*>& overlays,
+Plot CorridorPlot(const CaseResult& t,
+                  const CorridorResult& c,
+                  const std::vector<const CorridorResult*>& overlays,
                   int n) {
   const bool peak = c.kind == "peak";
   const Axis ax = peak ? AxisFor(t, "time") : AxisFor(t, c.x), ay = AxisFor(t, c.y);
-  Plot p{.id = fmt::format("{}-{}", t.id, n), .kind = "corridor",
-         .title = c.description.empty() ? c.id : c.description, .x_label = ax.label, .y_label = ay.label};
+  Plot p{.id = fmt::format("{}-{}", t.id, n),
+         .kind = "corridor",
+         .title = c.description.empty() ? c.id : c.description,
+         .x_label = ax.label,
+         .y_label = ay.label};
   if (!c.corridor) p.title += " (no corridor data)";
   for (const CorridorResult* o : overlays) {
     if (o->corridor) AddSpecimens(std::get<corridors::SpecimenSet>(o->corridor->shape), ax, ay, &p);
   }
-  if (c.specimens) AddSpecimens(*c.specimens, ax, ay, &p);  // what a constructed band was built from
+  if (c.specimens)
+    AddSpecimens(*c.specimens, ax, ay, &p);  // what a constructed band was built from
   if (c.corridor) {
     std::visit(
         [&](const auto& shape) {
           using S = std::decay_t<decltype(shape)>;
-          if constexpr (std::is_same_v<S, corridors::TimeBand> || std::is_same_v<S, corridors::XyBand>) {
-            PlotPolygon poly{.points = {}, .color = kCorridorFill, .opacity = 0.35, .label = "corridor"};
+          if constexpr (std::is_same_v<S, corridors::TimeBand> ||
+                        std::is_same_v<S, corridors::XyBand>) {
+            PlotPolygon poly{
+                .points = {}, .color = kCorridorFill, .opacity = 0.35, .label = "corridor"};
             for (const auto& [x, y] : corridors::BandPolygon(shape.lower, shape.upper)) {
               poly.points.emplace_back(x / ax.factor, y / ay.factor);
             }
             p.polygons.push_back(std::move(poly));
             if (shape.mean) {
-              p.series.push_back({.x = Scaled(shape.mean->x, ax.factor), .y = Scaled(shape.mean->y, ay.factor),
-                                  .label = "corridor mean", .color = kMeanColor, .width = 1.5, .dashed = true});
+              p.series.push_back({.x = Scaled(shape.mean->x, ax.factor),
+                                  .y = Scaled(shape.mean->y, ay.factor),
+                                  .label = "corridor mean",
+                                  .color = kMeanColor,
+                                  .width = 1.5,
+                                  .dashed = true});
             }
           } else if constexpr (std::is_same_v<S, corridors::SpecimenSet>) {
             AddSpecimens(shape, ax, ay, &p);
@@ -120,18 +153,22 @@ Plot CorridorPlot(const CaseResult& t, const CorridorResult& c, const std::vecto
 }
 
 // Stands for the run's id where the results file has none (files written before run ids).
-std::string UidOrThisRun(const std::string& run_id) { return run_id.empty() ? "(this run)" : run_id; }
+std::string UidOrThisRun(const std::string& run_id) {
+  return run_id.empty() ? "(this run)" : run_id;
+}
 
 bool IsBand(const CorridorResult& c) { return c.kind == "time_band" || c.kind == "xy_band"; }
 
 Plot SweepPlot(const CaseResult& t, const validation::SweepResult& s, int n) {
   const double fx = FactorOf(s.x_unit, s.x_dimension), fy = FactorOf(s.y_unit, s.y_dimension);
-  Plot p{.id = fmt::format("{}-{}", t.id, n), .kind = "sweep",
+  Plot p{.id = fmt::format("{}-{}", t.id, n),
+         .kind = "sweep",
          .title = s.description.empty() ? s.id : s.description,
          .x_label = UnitLabel(s.x_name, s.x_unit, s.x_dimension),
          .y_label = UnitLabel(s.y_name, s.y_unit, s.y_dimension)};
   PlotSeries model{.label = "model", .color = kModelColor, .width = 2, .markers = true};
-  PlotSeries target{.label = "experiment (mean)", .color = kTargetColor, .line = false, .markers = true};
+  PlotSeries target{
+      .label = "experiment (mean)", .color = kTargetColor, .line = false, .markers = true};
   PlotErrorBars spread{.color = kTargetColor, .label = "experiment spread"};
   for (const auto& q : s.points) {
     model.x.push_back(q.x / fx);
@@ -159,7 +196,8 @@ Plot SweepPlot(const CaseResult& t, const validation::SweepResult& s, int n) {
 Axis AxisFor(const CaseResult& test, const std::string& name) {
   if (name == "time") return {1e-3, "time [ms]"};
   for (const auto& c : test.channels) {
-    if (c.name == name) return {FactorOf(c.unit, c.dimension), UnitLabel(c.name, c.unit, c.dimension)};
+    if (c.name == name)
+      return {FactorOf(c.unit, c.dimension), UnitLabel(c.name, c.unit, c.dimension)};
   }
   for (const auto& k : test.corridors) {
     // an errored test has no channels: label the corridor's axes in SI
@@ -181,9 +219,10 @@ std::vector<Plot> MakeTestPlots(const CaseResult& t) {
         if (o.kind == "specimens" && o.x == c.x && o.y == c.y) overlays.push_back(&o);
       }
     } else if (c.kind == "specimens") {
-      const bool joined = std::any_of(t.corridors.begin(), t.corridors.end(), [&](const CorridorResult& b) {
-        return IsBand(b) && b.x == c.x && b.y == c.y;
-      });
+      const bool joined =
+          std::any_of(t.corridors.begin(), t.corridors.end(), [&](const CorridorResult& b) {
+            return IsBand(b) && b.x == c.x && b.y == c.y;
+          });
       if (joined) continue;
     }
     const bool has_model = FindChannel(t, c.y) != nullptr;
@@ -194,25 +233,35 @@ std::vector<Plot> MakeTestPlots(const CaseResult& t) {
   return plots;
 }
 
-std::vector<TrendPoint> TrendWithCurrent(const CaseResult& test, const std::vector<TrendPoint>& history,
+std::vector<TrendPoint> TrendWithCurrent(const CaseResult& test,
+                                         const std::vector<TrendPoint>& history,
                                          const std::string& run_id) {
   std::vector<TrendPoint> points = history;
-  const bool recorded = !run_id.empty() && std::any_of(points.begin(), points.end(), [&](const TrendPoint& p) {
-    return p.run_uid == run_id;
-  });
+  const bool recorded =
+      !run_id.empty() && std::any_of(points.begin(), points.end(), [&](const TrendPoint& p) {
+        return p.run_uid == run_id;
+      });
   if (!recorded) {
-    points.push_back({.run = points.empty() ? 1 : points.back().run + 1, .run_uid = UidOrThisRun(run_id),
+    points.push_back({.run = points.empty() ? 1 : points.back().run + 1,
+                      .run_uid = UidOrThisRun(run_id),
                       .created = "this run",
-                      .commit = "", .status = validation::StatusName(test.status), .score = test.score});
+                      .commit = "",
+                      .status = validation::StatusName(test.status),
+                      .score = test.score});
   }
   return points;
 }
 
-std::optional<Plot> MakeTrendPlot(const CaseResult& t, const std::vector<TrendPoint>& points,
+std::optional<Plot> MakeTrendPlot(const CaseResult& t,
+                                  const std::vector<TrendPoint>& points,
                                   const std::string& run_id) {
   if (points.empty()) return std::nullopt;
-  Plot p{.id = t.id + "-trend", .kind = "trend", .title = "score over past runs", .x_label = "run (history number)",
-         .y_label = "score", .y_range = std::pair{0.0, 1.0}};
+  Plot p{.id = t.id + "-trend",
+         .kind = "trend",
+         .title = "score over past runs",
+         .x_label = "run (history number)",
+         .y_label = "score",
+         .y_range = std::pair{0.0, 1.0}};
   // The line runs through every run; markers (with hover text) sit where the score moved by
   // kTrendStep or more, and on the first and the last run: a point per run on every test of a
   // large catalog would be most of the page.
@@ -225,9 +274,11 @@ std::optional<Plot> MakeTrendPlot(const CaseResult& t, const std::vector<TrendPo
   std::optional<double> previous;
   for (size_t i = 0; i < points.size(); ++i) {
     const auto& q = points[i];
-    const std::string title =
-        fmt::format("run {} · {}{} · {}", q.run, q.created.substr(0, 10), q.commit.empty() ? "" : " · " + q.commit.substr(0, 8),
-                    q.score ? fmt::format("{:.3f}", *q.score) : q.status);
+    const std::string title = fmt::format("run {} · {}{} · {}",
+                                          q.run,
+                                          q.created.substr(0, 10),
+                                          q.commit.empty() ? "" : " · " + q.commit.substr(0, 8),
+                                          q.score ? fmt::format("{:.3f}", *q.score) : q.status);
     const auto x = static_cast<double>(q.run);
     if (!q.score) {
       // errored: a black point on the axis; not rated: a gap
@@ -244,7 +295,8 @@ std::optional<Plot> MakeTrendPlot(const CaseResult& t, const std::vector<TrendPo
       current.x.push_back(x);
       current.y.push_back(*q.score);
       current.point_titles.push_back(title);
-    } else if (!previous || i + 1 == points.size() || std::abs(*q.score - *previous) >= kTrendStep) {
+    } else if (!previous || i + 1 == points.size() ||
+               std::abs(*q.score - *previous) >= kTrendStep) {
       moved.x.push_back(x);
       moved.y.push_back(*q.score);
       moved.point_titles.push_back(title);
@@ -253,9 +305,12 @@ std::optional<Plot> MakeTrendPlot(const CaseResult& t, const std::vector<TrendPo
   }
   if (x1 - x0 < 4) x1 = x0 + 4;  // a few runs still get a readable axis
   p.x_range = std::pair{x0, x1};
-  p.series.push_back({.x = {x0, x1}, .y = {t.gate.threshold, t.gate.threshold},
+  p.series.push_back({.x = {x0, x1},
+                      .y = {t.gate.threshold, t.gate.threshold},
                       .label = t.gate.enabled ? "gate threshold" : "threshold",
-                      .color = kThresholdColor, .width = 1, .dashed = true});
+                      .color = kThresholdColor,
+                      .width = 1,
+                      .dashed = true});
   p.series.push_back(std::move(line));
   if (!moved.x.empty()) p.series.push_back(std::move(moved));
   if (!current.x.empty()) p.series.push_back(std::move(current));

@@ -33,11 +33,13 @@ std::vector<Plot> MakeTestPlots(const validation::CaseResult& test);
 
 // The points of a test's trend: the history's, with this run's score appended when the
 // history does not hold this run (matched by run id).
-std::vector<TrendPoint> TrendWithCurrent(const validation::CaseResult& test, const std::vector<TrendPoint>& history,
+std::vector<TrendPoint> TrendWithCurrent(const validation::CaseResult& test,
+                                         const std::vector<TrendPoint>& history,
                                          const std::string& run_id);
 
 // Score against run number with the gate threshold; nothing without points. Kind "trend".
-std::optional<Plot> MakeTrendPlot(const validation::CaseResult& test, const std::vector<TrendPoint>& points,
+std::optional<Plot> MakeTrendPlot(const validation::CaseResult& test,
+                                  const std::vector<TrendPoint>& points,
                                   const std::string& run_id);
 
 }  // namespace biofid::reports

@@ -511,7 +511,8 @@ SimulationStatus SimulateBeam(const BeamModel& beam,
     trace->channels[static_cast<size_t>(moment)].value.push_back(broken ? T(0.0) : solver.moment());
     trace->channels[static_cast<size_t>(strain)].value.push_back(solver.max_strain());
     trace->channels[static_cast<size_t>(fractured)].value.push_back(T(broken ? 1.0 : 0.0));
-    trace->channels[static_cast<size_t>(reaction)].value.push_back(broken ? T(0.0) : solver.support_reaction());
+    trace->channels[static_cast<size_t>(reaction)].value.push_back(
+        broken ? T(0.0) : solver.support_reaction());
   };
   record(0.0);
   for (long k = 1; k <= samples; ++k) {

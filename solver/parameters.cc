@@ -24,7 +24,8 @@ struct ParameterSetFile {
              {.doc = "where the values come from (calibration problem, commit, tests)",
               .optional = true});
     a->Visit("values", &values, {.doc = "parameter path -> value with unit"});
-    a->Visit("uncertainty", &uncertainty,
+    a->Visit("uncertainty",
+             &uncertainty,
              {.doc = "parameter path -> 1 SD with unit (e.g. from a calibration's covariance)",
               .optional = true});
   }
@@ -158,7 +159,10 @@ ParameterSet LoadParameterSet(const std::string& file, const ParameterTable& tab
     const int line = mark.line >= 0 ? mark.line + 1 : 0;
     const int column = mark.column >= 0 ? mark.column + 1 : 0;
     if (!raw.values.count(path)) {
-      diag.Add({.file = file, .line = line, .column = column, .key = "uncertainty." + path,
+      diag.Add({.file = file,
+                .line = line,
+                .column = column,
+                .key = "uncertainty." + path,
                 .rule = "states an uncertainty for a parameter the set gives no value for"});
       continue;
     }
@@ -166,7 +170,11 @@ ParameterSet LoadParameterSet(const std::string& file, const ParameterTable& tab
     if (i < 0) continue;  // reported above
     const Quantity q = ParseQuantity(text, table.spec(i).dimension);
     if (!q.ok() || !(q.si >= 0)) {
-      diag.Add({.file = file, .line = line, .column = column, .key = "uncertainty." + path, .value = text,
+      diag.Add({.file = file,
+                .line = line,
+                .column = column,
+                .key = "uncertainty." + path,
+                .value = text,
                 .rule = q.ok() ? "must be >= 0" : q.error});
       continue;
     }

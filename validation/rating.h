@@ -21,8 +21,8 @@ struct SubScore {
 };
 
 struct RatingResult {
-  std::string method;                 // "containment", "peak", "iso18571", ...
-  double score = 0;                   // [0, 1]
+  std::string method;  // "containment", "peak", "iso18571", ...
+  double score = 0;    // [0, 1]
   std::vector<SubScore> subscores;
   std::string parameters;             // canonical "key=value" lines of the settings used
   std::string parameters_hash;        // HashHex(parameters)

@@ -26,8 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 RunResult ShippedCatalog() {
-  const auto catalog = validation::LoadCatalog({.catalog_dir = ResolveDataPath("validation/catalog").string(),
-                                                .models_dir = ResolveDataPath("solver/models").string()});
+  const auto catalog =
+      validation::LoadCatalog({.catalog_dir = ResolveDataPath("validation/catalog").string(),
+                               .models_dir = ResolveDataPath("solver/models").string()});
   validation::RunOptions options;
   return MakeRunResult(validation::Runner(catalog).Run(options), catalog, "validation/catalog", "");
 }
@@ -56,7 +57,8 @@ void Report(benchmark::State& state, const RunResult& source, const std::string&
   for (auto _ : state) {
     const RunResult run = ReadResults(dir / "results.json");
     const Trends trends = History(dir / "history.sqlite", History::kRead).LoadTrends(30);
-    const ReportFiles files = WriteReport(run, dir / "report", {.trends = &trends, .history_file = "history.sqlite"});
+    const ReportFiles files =
+        WriteReport(run, dir / "report", {.trends = &trends, .history_file = "history.sqlite"});
     bytes = files.html_bytes;
     benchmark::DoNotOptimize(bytes);
   }
@@ -70,13 +72,15 @@ void BM_ReportShippedCatalog(benchmark::State& state) {
 }
 
 void BM_ReportSynthetic(benchmark::State& state) {
-  const RunResult run = testing::MakeSampleRun({.copies = static_cast<int>(state.range(0)) / 6, .samples = 3001});
+  const RunResult run =
+      testing::MakeSampleRun({.copies = static_cast<int>(state.range(0)) / 6, .samples = 3001});
   Report(state, run, fmt::format("synthetic{}", state.range(0)));
 }
 
 // The HTML alone, in memory: what decimation and string building cost.
 void BM_RenderHtml(benchmark::State& state) {
-  const RunResult run = testing::MakeSampleRun({.copies = static_cast<int>(state.range(0)) / 6, .samples = 3001});
+  const RunResult run =
+      testing::MakeSampleRun({.copies = static_cast<int>(state.range(0)) / 6, .samples = 3001});
   size_t bytes = 0;
   for (auto _ : state) {
     bytes = RenderHtmlReport(run).size();
@@ -95,18 +99,40 @@ void BM_Part(benchmark::State& state) {
   const std::string text = ReadFile(dir / "results.json");
   for (auto _ : state) {
     switch (state.range(0)) {
-      case 0: benchmark::DoNotOptimize(ReadResults(dir / "results.json")); break;
-      case 1: benchmark::DoNotOptimize(History(dir / "history.sqlite", History::kRead).LoadTrends(30)); break;
-      case 2: benchmark::DoNotOptimize(RenderHtmlReport(run, options)); break;
-      case 3: benchmark::DoNotOptimize(RenderMarkdownReport(run, options)); break;
-      case 4: benchmark::DoNotOptimize(RenderJUnitXml(run)); break;
-      case 6: benchmark::DoNotOptimize(ReadFile(dir / "results.json")); break;
-      case 7: benchmark::DoNotOptimize(ParseJsonFast(text)); break;
-      default: benchmark::DoNotOptimize(WriteReport(run, dir / "report", options)); break;
+      case 0:
+        benchmark::DoNotOptimize(ReadResults(dir / "results.json"));
+        break;
+      case 1:
+        benchmark::DoNotOptimize(History(dir / "history.sqlite", History::kRead).LoadTrends(30));
+        break;
+      case 2:
+        benchmark::DoNotOptimize(RenderHtmlReport(run, options));
+        break;
+      case 3:
+        benchmark::DoNotOptimize(RenderMarkdownReport(run, options));
+        break;
+      case 4:
+        benchmark::DoNotOptimize(RenderJUnitXml(run));
+        break;
+      case 6:
+        benchmark::DoNotOptimize(ReadFile(dir / "results.json"));
+        break;
+      case 7:
+        benchmark::DoNotOptimize(ParseJsonFast(text));
+        break;
+      default:
+        benchmark::DoNotOptimize(WriteReport(run, dir / "report", options));
+        break;
     }
   }
-  state.SetLabel(std::vector<std::string>{"read results.json", "load trends", "render HTML", "render Markdown + SVGs",
-                                          "render JUnit", "write all files", "read the file", "parse JSON"}[static_cast<size_t>(state.range(0))]);
+  state.SetLabel(std::vector<std::string>{"read results.json",
+                                          "load trends",
+                                          "render HTML",
+                                          "render Markdown + SVGs",
+                                          "render JUnit",
+                                          "write all files",
+                                          "read the file",
+                                          "parse JSON"}[static_cast<size_t>(state.range(0))]);
 }
 BENCHMARK(BM_Part)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
 

@@ -26,7 +26,8 @@ struct Run {
 };
 
 Run Biofid(const std::string& args) {
-  const std::string command = std::string("cd '") + SourceDir().string() + "' && '" BIOFID_EXE "' " + args + " 2>&1";
+  const std::string command =
+      std::string("cd '") + SourceDir().string() + "' && '" BIOFID_EXE "' " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::string out;
@@ -91,7 +92,8 @@ TEST_CASE("run, report and gate on the shipped catalog") {
   CHECK(std::find(ids.begin(), ids.end(), "lebarbe2012_hub_4.3ms") != ids.end());
   CHECK(std::find(ids.begin(), ids.end(), "lebarbe2012_hub_6.7ms") != ids.end());
 
-  const Run report = Biofid("report --results '" + (out / "results.json").string() + "' --out '" + (out / "report").string() + "'");
+  const Run report = Biofid("report --results '" + (out / "results.json").string() + "' --out '" +
+                            (out / "report").string() + "'");
   REQUIRE(report.exit_code == 0);
   const std::string html = ReadFile(out / "report" / "index.html");
   for (const auto& id : ids) CHECK_THAT(html, Contains("id=\"test-" + id + "\""));
@@ -135,7 +137,9 @@ TEST_CASE("bad input exits 2 with the diagnostics and writes nothing") {
   const fs::path out = FreshDir("bad_run");
   const Run run = Biofid("run --catalog '" + f.catalog.string() + "' --out '" + out.string() + "'");
   CHECK(run.exit_code == 2);
-  CHECK_THAT(run.output, Contains("case.yaml:15:22: setup.hub_impact.impactor.mass = \"-23.4 kg\": must be > 0 kg"));
+  CHECK_THAT(
+      run.output,
+      Contains("case.yaml:15:22: setup.hub_impact.impactor.mass = \"-23.4 kg\": must be > 0 kg"));
   CHECK_FALSE(fs::exists(out));
 
   const Run lint = Biofid("lint --catalog '" + f.catalog.string() + "'");
@@ -149,15 +153,19 @@ TEST_CASE("bad input exits 2 with the diagnostics and writes nothing") {
 
 TEST_CASE("run uses the shipped calibrated parameter set unless told otherwise") {
   const fs::path dir = FreshDir("params");
-  REQUIRE(Biofid("run --quiet --only 'lebarbe*' --out '" + (dir / "default").string() + "'").exit_code == 0);
-  REQUIRE(Biofid("run --quiet --only 'lebarbe*' --params none --out '" + (dir / "none").string() + "'").exit_code == 0);
+  REQUIRE(Biofid("run --quiet --only 'lebarbe*' --out '" + (dir / "default").string() + "'")
+              .exit_code == 0);
+  REQUIRE(
+      Biofid("run --quiet --only 'lebarbe*' --params none --out '" + (dir / "none").string() + "'")
+          .exit_code == 0);
   const auto calibrated = reports::ReadResults(dir / "default" / "results.json");
   const auto defaults = reports::ReadResults(dir / "none" / "results.json");
   CHECK(calibrated.parameter_set == "am50-calibrated");
   CHECK_THAT(calibrated.parameter_set_file, Contains("am50-calibrated.yaml"));
   CHECK(defaults.parameter_set == "defaults");
   CHECK(calibrated.parameter_hash != defaults.parameter_hash);
-  const Run bad = Biofid("run --quiet --params /nonexistent.yaml --out '" + (dir / "bad").string() + "'");
+  const Run bad =
+      Biofid("run --quiet --params /nonexistent.yaml --out '" + (dir / "bad").string() + "'");
   CHECK(bad.exit_code == 2);
   CHECK_FALSE(fs::exists(dir / "bad"));
 }
@@ -165,7 +173,9 @@ TEST_CASE("run uses the shipped calibrated parameter set unless told otherwise")
 TEST_CASE("truncated results and other schema versions are refused") {
   const fs::path dir = FreshDir("results");
   const fs::path good = dir / "good.json";
-  REQUIRE(Biofid("run --quiet --only 'lebarbe2012_hub_4.3ms' --out '" + dir.string() + "'").exit_code == 0);
+  REQUIRE(
+      Biofid("run --quiet --only 'lebarbe2012_hub_4.3ms' --out '" + dir.string() + "'").exit_code ==
+      0);
   const std::string text = ReadFile(dir / "results.json");
   WriteFileAtomically(dir / "truncated.json", text.substr(0, text.size() / 2));
   const Run truncated = Biofid("gate --results '" + (dir / "truncated.json").string() + "'");
@@ -175,7 +185,8 @@ TEST_CASE("truncated results and other schema versions are refused") {
   std::string other = text;
   other.replace(other.find("\"schema_version\": 1"), 19, "\"schema_version\": 99");
   WriteFileAtomically(dir / "other.json", other);
-  const Run version = Biofid("report --results '" + (dir / "other.json").string() + "' --out '" + (dir / "r").string() + "'");
+  const Run version = Biofid("report --results '" + (dir / "other.json").string() + "' --out '" +
+                             (dir / "r").string() + "'");
   CHECK(version.exit_code == 2);
   CHECK_THAT(version.output, Contains("schema_version = \"99\""));
   CHECK_FALSE(fs::exists(dir / "r"));

@@ -25,7 +25,8 @@ TEST_CASE("semicolon files with two header rows and ragged columns") {
 }
 
 TEST_CASE("comment lines, CRLF endings and spaces around cells are tolerated") {
-  const CsvTable t = ParseCsv("# channel: force\r\ntime, value\r\n0, 1.5\r\n1e-3, -2\r\n", "t.csv", {});
+  const CsvTable t =
+      ParseCsv("# channel: force\r\ntime, value\r\n0, 1.5\r\n1e-3, -2\r\n", "t.csv", {});
   Diagnostics diag;
   CHECK(NumericColumn(t, 0, &diag) == std::vector<double>{0, 1e-3});
   CHECK(NumericColumn(t, 1, &diag) == std::vector<double>{1.5, -2});

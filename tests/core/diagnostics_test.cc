@@ -6,8 +6,13 @@ namespace biofid {
 namespace {
 
 TEST_CASE("a diagnostic names place, key, value, rule and fix") {
-  const Diagnostic d{.file = "k.yaml", .line = 14, .column = 7, .key = "setup.impactor.mass",
-                     .value = "-23.4 kg", .rule = "must be > 0", .fix = "masses are positive"};
+  const Diagnostic d{.file = "k.yaml",
+                     .line = 14,
+                     .column = 7,
+                     .key = "setup.impactor.mass",
+                     .value = "-23.4 kg",
+                     .rule = "must be > 0",
+                     .fix = "masses are positive"};
   CHECK(d.Format() ==
         "k.yaml:14:7: setup.impactor.mass = \"-23.4 kg\": must be > 0 (masses are positive)");
 }

@@ -24,7 +24,8 @@ TEST_CASE("signal checks name the broken sample") {
 }
 
 TEST_CASE("peaks report value, time and index") {
-  Signal s{.name = "f", .dimension = Dimension::Force(), .time = {0, 1, 2, 3}, .value = {0, 3, -5, 3}};
+  Signal s{
+      .name = "f", .dimension = Dimension::Force(), .time = {0, 1, 2, 3}, .value = {0, 3, -5, 3}};
   CHECK(MaxOf(s).value == 3);
   CHECK(MaxOf(s).index == 1);
   CHECK(MaxAbsOf(s).value == -5);

@@ -36,7 +36,8 @@ TEST_CASE("lb is a mass where a mass is expected and a force where a force is ex
   CHECK(Si("50 lb", Dimension::Mass()) == Approx(22.6796185).epsilon(kExact));
   CHECK(Si("50 lb", Dimension::Force()) == Approx(222.41108076).epsilon(1e-10));
   // US stiffness units: lb/in is a force per length.
-  CHECK(Si("600 lb/in", Dimension::Stiffness()) == Approx(600 * 4.4482216152605 / 0.0254).epsilon(kExact));
+  CHECK(Si("600 lb/in", Dimension::Stiffness()) ==
+        Approx(600 * 4.4482216152605 / 0.0254).epsilon(kExact));
 }
 
 TEST_CASE("compound units multiply and divide with exponents") {

@@ -16,7 +16,8 @@ struct Impactor {
   template <class A>
   void Serialize(A* a) {
     a->Visit("mass", &mass, {.doc = "impactor mass", .unit = Dimension::Mass(), .gt = 0.0});
-    a->Visit("diameter", &diameter, {.doc = "face diameter", .unit = Dimension::Length(), .gt = 0.0});
+    a->Visit(
+        "diameter", &diameter, {.doc = "face diameter", .unit = Dimension::Length(), .gt = 0.0});
     a->Visit("face", &face, {.doc = "face type", .optional = true, .one_of = {"rigid", "padded"}});
   }
 };
@@ -43,7 +44,8 @@ Setup Read(const std::string& text, Diagnostics* diag) {
 
 TEST_CASE("a valid document is read into SI values") {
   Diagnostics diag;
-  const Setup s = Read("id: hub_4.3\nimpactor: {mass: 23.4 kg, diameter: 6 in}\nspeed: 16 mph\n", &diag);
+  const Setup s =
+      Read("id: hub_4.3\nimpactor: {mass: 23.4 kg, diameter: 6 in}\nspeed: 16 mph\n", &diag);
   INFO(diag.Format());
   REQUIRE(diag.empty());
   CHECK(s.impactor.mass == Approx(23.4));
@@ -55,20 +57,23 @@ TEST_CASE("a valid document is read into SI values") {
 
 TEST_CASE("every problem in a file is reported at once with line and column") {
   Diagnostics diag;
-  Read("id: Hub\n"
-       "impactor:\n"
-       "  mass: -23.4 kg\n"
-       "  diameter: 152 furlongs\n"
-       "  face: rigd\n"
-       "sped: 4.3 m/s\n"
-       "repeats: 0\n",
-       &diag);
+  Read(
+      "id: Hub\n"
+      "impactor:\n"
+      "  mass: -23.4 kg\n"
+      "  diameter: 152 furlongs\n"
+      "  face: rigd\n"
+      "sped: 4.3 m/s\n"
+      "repeats: 0\n",
+      &diag);
   const std::string all = diag.Format();
   INFO(all);
   CHECK_THAT(all, Contains("case.yaml:1:5: id = \"Hub\": must match the pattern"));
   CHECK_THAT(all, Contains("case.yaml:3:9: impactor.mass = \"-23.4 kg\": must be > 0 kg"));
   CHECK_THAT(all, Contains("case.yaml:4:13: impactor.diameter = \"152 furlongs\": unknown unit"));
-  CHECK_THAT(all, Contains("impactor.face = \"rigd\": must be one of: rigid, padded (did you mean 'rigid'?)"));
+  CHECK_THAT(
+      all,
+      Contains("impactor.face = \"rigd\": must be one of: rigid, padded (did you mean 'rigid'?)"));
   CHECK_THAT(all, Contains("case.yaml:6:1: sped: unknown key (did you mean 'speed'?)"));
   CHECK_THAT(all, Contains("repeats = \"0\": must be >= 1"));
   CHECK(diag.size() == 6);

@@ -18,7 +18,12 @@ TEST_CASE("the fast parser builds the same value as nlohmann") {
       R"({"s": "quote \" backslash \\ slash \/ \b\f\n\r\t \u00e9 \u20ac \ud83d\ude00 plain ü"})",
       R"([true, false, null, {}, [], [[[]]], {"k": {"k": {"k": 0}}}, ""])",
       "  \n\t {\"dup\": 1, \"dup\": 2}  \r\n",
-      "12", "-0", "0.5e-7", "\"text\"", "4.9e-324", "1e-400",
+      "12",
+      "-0",
+      "0.5e-7",
+      "\"text\"",
+      "4.9e-324",
+      "1e-400",
   };
   for (const auto& d : documents) {
     INFO(d);
@@ -38,13 +43,31 @@ TEST_CASE("a results file reads the same through both parsers") {
 }
 
 TEST_CASE("every truncation of a document and malformed JSON are refused") {
-  const std::string text = R"({"tests": [{"id": "a\u00e9", "x": [1.5, -2e3, 0], "ok": true, "n": null}], "v": 1})";
+  const std::string text =
+      R"({"tests": [{"id": "a\u00e9", "x": [1.5, -2e3, 0], "ok": true, "n": null}], "v": 1})";
   for (size_t n = 0; n < text.size(); ++n) {
     INFO(text.substr(0, n));
     CHECK_THROWS_AS(ParseJsonFast(text.substr(0, n)), JsonSyntaxError);
   }
-  for (const char* bad : {"01", "+1", ".5", "1.", "1e", "-", "[1,]", "{\"a\":1,}", "{a:1}", "[1 2]", "nul", "tru",
-                          "\"tab\there\"", "\"\\x\"", "\"\\ud800\"", "\"\\udc00x\"", "NaN", "[1] [2]", "'s'"}) {
+  for (const char* bad : {"01",
+                          "+1",
+                          ".5",
+                          "1.",
+                          "1e",
+                          "-",
+                          "[1,]",
+                          "{\"a\":1,}",
+                          "{a:1}",
+                          "[1 2]",
+                          "nul",
+                          "tru",
+                          "\"tab\there\"",
+                          "\"\\x\"",
+                          "\"\\ud800\"",
+                          "\"\\udc00x\"",
+                          "NaN",
+                          "[1] [2]",
+                          "'s'"}) {
     INFO(bad);
     CHECK_THROWS_AS(ParseJsonFast(bad), JsonSyntaxError);
     CHECK_THROWS(json::parse(bad));
@@ -59,7 +82,8 @@ TEST_CASE("every truncation of a document and malformed JSON are refused") {
 }
 
 TEST_CASE("nesting is bounded") {
-  CHECK_THROWS_WITH(ParseJsonFast(std::string(1000, '[') + std::string(1000, ']')), Catch::Contains("nested too deeply"));
+  CHECK_THROWS_WITH(ParseJsonFast(std::string(1000, '[') + std::string(1000, ']')),
+                    Catch::Contains("nested too deeply"));
 }
 
 }  // namespace

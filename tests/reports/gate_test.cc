@@ -11,7 +11,9 @@ namespace {
 using Catch::Matchers::Contains;
 using validation::CaseStatus;
 
-const GateLine& LineOf(const GateVerdict& v, const std::string& id, const std::string& rating = "") {
+const GateLine& LineOf(const GateVerdict& v,
+                       const std::string& id,
+                       const std::string& rating = "") {
   for (const auto& l : v.lines) {
     if (l.id == id && l.rating == rating) return l;
   }
@@ -33,7 +35,8 @@ TEST_CASE("without a baseline the gate fails below the threshold and on any erro
   const GateVerdict v = EvaluateGate(run);
   CHECK_FALSE(v.passed);
   CHECK_FALSE(LineOf(v, "sample_xy_specimens_000").ok);
-  CHECK_THAT(LineOf(v, "sample_xy_specimens_000").reason, Contains("score 0.380 < threshold 0.500"));
+  CHECK_THAT(LineOf(v, "sample_xy_specimens_000").reason,
+             Contains("score 0.380 < threshold 0.500"));
   CHECK_FALSE(LineOf(v, "sample_errored_000").ok);
   CHECK_THAT(LineOf(v, "sample_errored_000").reason, Contains("knee_shear"));
   CHECK(LineOf(v, "sample_time_band_000").ok);
@@ -53,7 +56,8 @@ TEST_CASE("an errored test fails the gate even when it is not gated") {
   run.tests[0].error = "simulation failed at t = 42 ms in element knee_shear";
   const GateVerdict v = EvaluateGate(run);
   CHECK_FALSE(v.passed);
-  CHECK_THAT(LineOf(v, run.tests[0].id).reason, Contains("errored: simulation failed at t = 42 ms"));
+  CHECK_THAT(LineOf(v, run.tests[0].id).reason,
+             Contains("errored: simulation failed at t = 42 ms"));
 }
 
 TEST_CASE("a score that drops by more than the allowed amount fails; exactly the amount passes") {
@@ -70,7 +74,8 @@ TEST_CASE("a score that drops by more than the allowed amount fails; exactly the
   t.ratings[0].result->score = 0.86;
   GateVerdict v = EvaluateGate(run, options);
   CHECK_FALSE(v.passed);
-  CHECK_THAT(LineOf(v, t.id).reason, Contains("dropped 0.020 since the baseline (more than 0.020)"));
+  CHECK_THAT(LineOf(v, t.id).reason,
+             Contains("dropped 0.020 since the baseline (more than 0.020)"));
   CHECK(*LineOf(v, t.id).change() == Approx(-0.0201));
 
   // a rating's score counts on its own, even when the test's score holds
@@ -110,7 +115,8 @@ TEST_CASE("losing a score that the baseline had fails") {
   run.tests[0].ratings[0].not_rated = "no corridor data";
   const GateVerdict v = EvaluateGate(run, {.baseline = &base, .baseline_name = "b"});
   CHECK_FALSE(v.passed);
-  CHECK_THAT(LineOf(v, run.tests[0].id).reason, Contains("scored 0.860 in the baseline, not rated now"));
+  CHECK_THAT(LineOf(v, run.tests[0].id).reason,
+             Contains("scored 0.860 in the baseline, not rated now"));
 }
 
 TEST_CASE("a baseline that lacks a test of the run is bad input, unless new tests are allowed") {
@@ -125,7 +131,8 @@ TEST_CASE("a baseline that lacks a test of the run is bad input, unless new test
     CHECK_THAT(e.what(), Contains("tests = \"sample_time_band_000\""));
     CHECK_THAT(e.what(), Contains("--allow-new-tests"));
   }
-  const GateVerdict v = EvaluateGate(run, {.baseline = &base, .baseline_name = "b", .allow_new_tests = true});
+  const GateVerdict v =
+      EvaluateGate(run, {.baseline = &base, .baseline_name = "b", .allow_new_tests = true});
   CHECK(v.passed);
   CHECK_THAT(LineOf(v, "sample_time_band_000").reason, Contains("new: not in the baseline"));
 
@@ -141,7 +148,8 @@ TEST_CASE("changed rating settings are flagged next to the score") {
   run.tests[0].ratings[0].result->parameters_hash = "ffffffffffffffff";
   const GateVerdict v = EvaluateGate(run, {.baseline = &base, .baseline_name = "b"});
   CHECK(v.passed);
-  CHECK_THAT(LineOf(v, run.tests[0].id, "iso18571/force").reason, Contains("rating settings changed"));
+  CHECK_THAT(LineOf(v, run.tests[0].id, "iso18571/force").reason,
+             Contains("rating settings changed"));
 }
 
 TEST_CASE("an allowed drop outside [0, 1] is bad input") {

@@ -47,7 +47,9 @@ struct RawConnection {
   sqlite3* db = nullptr;
   explicit RawConnection(const fs::path& p) { REQUIRE(sqlite3_open(p.c_str(), &db) == SQLITE_OK); }
   ~RawConnection() { sqlite3_close(db); }
-  int Exec(const std::string& sql) { return sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr); }
+  int Exec(const std::string& sql) {
+    return sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
+  }
 };
 
 std::string InputErrorOf(const std::function<void()>& f) {
@@ -165,7 +167,8 @@ TEST_CASE("a writer killed at any moment leaves a readable history without half-
   { History h(path, History::kWrite); }
   std::mt19937 random(12345);
   size_t ratings_per_run = 0;
-  for (const auto& t : testing::MakeSampleRun({.copies = 10, .samples = 10}).tests) ratings_per_run += t.ratings.size();
+  for (const auto& t : testing::MakeSampleRun({.copies = 10, .samples = 10}).tests)
+    ratings_per_run += t.ratings.size();
   int interrupted_seen = 0, finished_seen = 0;
   for (int round = 0; round < 5; ++round) {
     const pid_t child = fork();
@@ -188,7 +191,8 @@ TEST_CASE("a writer killed at any moment leaves a readable history without half-
         _exit(3);
       }
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(40, 400)(random)));
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(std::uniform_int_distribution<int>(40, 400)(random)));
     REQUIRE(kill(child, SIGKILL) == 0);
     int status = 0;
     REQUIRE(waitpid(child, &status, 0) == child);
@@ -204,7 +208,8 @@ TEST_CASE("a writer killed at any moment leaves a readable history without half-
         CHECK(r.tests == 60);
         // every test's ratings are there with it
         sqlite3_stmt* s = nullptr;
-        sqlite3_prepare_v2(raw.db, "SELECT COUNT(*) FROM rating_results WHERE run_id = ?", -1, &s, nullptr);
+        sqlite3_prepare_v2(
+            raw.db, "SELECT COUNT(*) FROM rating_results WHERE run_id = ?", -1, &s, nullptr);
         sqlite3_bind_int64(s, 1, r.id);
         REQUIRE(sqlite3_step(s) == SQLITE_ROW);
         CHECK(static_cast<size_t>(sqlite3_column_int(s, 0)) == ratings_per_run);
@@ -235,7 +240,8 @@ TEST_CASE("a locked history is bad input naming the file, after the busy timeout
   }
   SECTION("another process holds an exclusive lock: even opening to read fails") {
     REQUIRE(other.Exec("BEGIN EXCLUSIVE") == SQLITE_OK);
-    const std::string message = InputErrorOf([&] { History(path, History::kRead, {.busy_timeout_ms = 100}); });
+    const std::string message =
+        InputErrorOf([&] { History(path, History::kRead, {.busy_timeout_ms = 100}); });
     CHECK_THAT(message, Contains("locked by another process"));
     other.Exec("ROLLBACK");
   }
@@ -244,7 +250,8 @@ TEST_CASE("a locked history is bad input naming the file, after the busy timeout
 TEST_CASE("corrupt, foreign and other-version files are refused with the reason") {
   SECTION("not an SQLite file") {
     const fs::path path = FreshFile("garbage.sqlite");
-    std::ofstream(path) << "this is not a database, it is a text file that happens to be long enough\n";
+    std::ofstream(path)
+        << "this is not a database, it is a text file that happens to be long enough\n";
     const std::string message = InputErrorOf([&] { History(path, History::kWrite); });
     CHECK_THAT(message, Contains("corrupt or not an SQLite file"));
     CHECK_THAT(message, Contains(path.string()));
@@ -258,13 +265,17 @@ TEST_CASE("corrupt, foreign and other-version files are refused with the reason"
     const auto size = fs::file_size(path);
     REQUIRE(size > 8192);
     fs::resize_file(path, size / 2);
-    const std::string message = InputErrorOf([&] { History h(path, History::kWrite); h.ListRuns(0); });
+    const std::string message = InputErrorOf([&] {
+      History h(path, History::kWrite);
+      h.ListRuns(0);
+    });
     CHECK_THAT(message, Contains("corrupt"));
   }
   SECTION("an SQLite database of something else") {
     const fs::path path = FreshFile("foreign.sqlite");
     { RawConnection(path).Exec("CREATE TABLE songs(title TEXT)"); }
-    CHECK_THAT(InputErrorOf([&] { History(path, History::kWrite); }), Contains("not a biofid history"));
+    CHECK_THAT(InputErrorOf([&] { History(path, History::kWrite); }),
+               Contains("not a biofid history"));
   }
   SECTION("a history of another schema version") {
     const fs::path path = FreshFile("v99.sqlite");
@@ -276,13 +287,15 @@ TEST_CASE("corrupt, foreign and other-version files are refused with the reason"
   }
   SECTION("reading a history that does not exist creates nothing") {
     const fs::path path = FreshFile("missing.sqlite");
-    CHECK_THAT(InputErrorOf([&] { History(path, History::kRead); }), Contains("no such history file"));
+    CHECK_THAT(InputErrorOf([&] { History(path, History::kRead); }),
+               Contains("no such history file"));
     CHECK_FALSE(fs::exists(path));
   }
   SECTION("a run number that is not there") {
     const fs::path path = FreshFile("norun.sqlite");
     History h(path, History::kWrite);
-    CHECK_THAT(InputErrorOf([&] { h.LoadRun(7); }), Contains("run = \"7\": no run with this number"));
+    CHECK_THAT(InputErrorOf([&] { h.LoadRun(7); }),
+               Contains("run = \"7\": no run with this number"));
   }
 }
 

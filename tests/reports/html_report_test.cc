@@ -31,7 +31,8 @@ TEST_CASE("the overview counts grades per body region and subject type") {
   REQUIRE(at != std::string::npos);
   const std::string overview = html.substr(at, html.find("</section>", at) - at);
   // mean of the rated sample scores: 0.86, 0.38, 0.55, 0.97
-  CHECK_THAT(overview, Contains("Overall biofidelity score: <b>0.690</b> (fair) over 8 rated of 12 tests"));
+  CHECK_THAT(overview,
+             Contains("Overall biofidelity score: <b>0.690</b> (fair) over 8 rated of 12 tests"));
   for (const char* col : {"excellent", "good", "fair", "poor", "not rated", "errored"}) {
     CHECK_THAT(overview, Contains(std::string("<th>") + col + "</th>"));
   }
@@ -42,7 +43,8 @@ TEST_CASE("the overview counts grades per body region and subject type") {
   CHECK_THAT(overview, Contains("simulation failed at t = 42 ms in element `knee_shear`"));
 }
 
-TEST_CASE("every test has its section with citation, processing, plots, scores and injury criteria") {
+TEST_CASE(
+    "every test has its section with citation, processing, plots, scores and injury criteria") {
   const RunResult run = testing::MakeSampleRun();
   const std::string html = RenderHtmlReport(run);
   for (const auto& t : run.tests) {
@@ -56,24 +58,29 @@ TEST_CASE("every test has its section with citation, processing, plots, scores a
     CHECK_THAT(s, Contains("Sample test " + t.id + " &lt;with &amp; markup&gt;"));
   }
   CHECK(Count(SectionOf(html, "sample_time_band_000"), "<svg") == 1);
-  CHECK(Count(SectionOf(html, "sample_xy_specimens_000"), "<svg") == 1);  // specimens join the band's plot
-  CHECK(Count(SectionOf(html, "sample_peak_sweep_000"), "<svg") == 2);    // peak target + sweep
-  CHECK(Count(SectionOf(html, "sample_no_data_000"), "<svg") == 1);       // the model alone
-  CHECK(Count(SectionOf(html, "sample_errored_000"), "<svg") == 1);       // the corridor alone
+  CHECK(Count(SectionOf(html, "sample_xy_specimens_000"), "<svg") ==
+        1);  // specimens join the band's plot
+  CHECK(Count(SectionOf(html, "sample_peak_sweep_000"), "<svg") == 2);  // peak target + sweep
+  CHECK(Count(SectionOf(html, "sample_no_data_000"), "<svg") == 1);     // the model alone
+  CHECK(Count(SectionOf(html, "sample_errored_000"), "<svg") == 1);     // the corridor alone
 
   const std::string time_band = SectionOf(html, "sample_time_band_000");
   CHECK_THAT(time_band, Contains("time [ms]"));
   CHECK_THAT(time_band, Contains("impactor_force [kN]"));
-  CHECK_THAT(time_band, Contains("<td>VCmax</td><td>0.62 m/s</td><td>1 m/s</td><td>0.62</td><td>12.0 % AIS3+ thorax</td>"));
+  CHECK_THAT(time_band,
+             Contains("<td>VCmax</td><td>0.62 m/s</td><td>1 m/s</td><td>0.62</td><td>12.0 % AIS3+ "
+                      "thorax</td>"));
   CHECK_THAT(time_band, Contains("<td>EP</td><td>0.95</td><td><span class=\"grade g-excellent\">"));
-  CHECK_THAT(time_band, Contains("<td>shift_s</td><td>0.0012</td><td></td>"));  // a diagnostic: no grade
+  CHECK_THAT(time_band,
+             Contains("<td>shift_s</td><td>0.0012</td><td></td>"));  // a diagnostic: no grade
   const std::string xy = SectionOf(html, "sample_xy_specimens_000");
   CHECK_THAT(xy, Contains("chest_deflection [mm]"));
   CHECK_THAT(xy, Contains("PMHS / volunteers"));
   CHECK_THAT(xy, Contains("below the threshold"));
   CHECK_THAT(SectionOf(html, "sample_peak_sweep_000"), Contains("belt speed [m/s]"));
   CHECK_THAT(SectionOf(html, "sample_peak_sweep_000"), Contains("(not gated)"));
-  CHECK_THAT(SectionOf(html, "sample_errored_000"), Contains("<p class=\"error\">Errored: simulation failed at t = 42 ms"));
+  CHECK_THAT(SectionOf(html, "sample_errored_000"),
+             Contains("<p class=\"error\">Errored: simulation failed at t = 42 ms"));
   CHECK_THAT(SectionOf(html, "sample_no_data_000"), Contains("not rated: no corridor data"));
 }
 
@@ -82,8 +89,11 @@ TEST_CASE("a band built from specimens shows them in light lines and says how it
   auto& band = run.tests[0].corridors[0];
   corridors::SpecimenSet set;
   for (int i = 0; i < 3; ++i) {
-    set.curves.push_back(testing::CurveOf(fmt::format("S{}", i), Dimension::Time(), Dimension::Force(),
-                                          {0, 0.01, 0.02}, {0, 4000.0 + 100 * i, 0}));
+    set.curves.push_back(testing::CurveOf(fmt::format("S{}", i),
+                                          Dimension::Time(),
+                                          Dimension::Force(),
+                                          {0, 0.01, 0.02},
+                                          {0, 4000.0 + 100 * i, 0}));
   }
   band.specimens = set;
   band.construction = "ARCGen corridor from 3 specimens";
@@ -102,7 +112,8 @@ TEST_CASE("the page is self-contained: no script, nothing loaded from elsewhere"
   CHECK(html.find("url(http") == std::string::npos);
   // the only external addresses are links a reader may follow (the DOIs)
   const std::regex href("href=\"(https?:[^\"]*)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), href); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), href); it != std::sregex_iterator();
+       ++it) {
     CHECK_THAT((*it)[1].str(), Contains("doi.org"));
   }
 }
@@ -110,10 +121,18 @@ TEST_CASE("the page is self-contained: no script, nothing loaded from elsewhere"
 TEST_CASE("trends come from the history, with this run marked") {
   const RunResult run = testing::MakeSampleRun();
   Trends trends;
-  trends["sample_time_band_000"] = {{.run = 3, .run_uid = "old3", .created = "2026-12-10T05:00:00Z",
-                                     .commit = "aaaaaaaaaaaa", .status = "passed", .score = 0.80},
-                                    {.run = 4, .run_uid = "old4", .created = "2026-12-11T05:00:00Z",
-                                     .commit = "bbbbbbbbbbbb", .status = "passed", .score = 0.84}};
+  trends["sample_time_band_000"] = {{.run = 3,
+                                     .run_uid = "old3",
+                                     .created = "2026-12-10T05:00:00Z",
+                                     .commit = "aaaaaaaaaaaa",
+                                     .status = "passed",
+                                     .score = 0.80},
+                                    {.run = 4,
+                                     .run_uid = "old4",
+                                     .created = "2026-12-11T05:00:00Z",
+                                     .commit = "bbbbbbbbbbbb",
+                                     .status = "passed",
+                                     .score = 0.84}};
   const std::string html = RenderHtmlReport(run, {.trends = &trends, .history_file = "h.sqlite"});
   const std::string s = SectionOf(html, "sample_time_band_000");
   CHECK_THAT(s, Contains("data-kind=\"trend\""));
@@ -131,7 +150,8 @@ TEST_CASE("trends come from the history, with this run marked") {
 }
 
 TEST_CASE("a report for a large catalog stays under 5 MB, decimating only what it draws") {
-  const RunResult run = testing::MakeSampleRun({.copies = 60, .samples = 3001});  // 360 tests, 300 ms each
+  const RunResult run =
+      testing::MakeSampleRun({.copies = 60, .samples = 3001});  // 360 tests, 300 ms each
   const std::string html = RenderHtmlReport(run);
   INFO(html.size() << " bytes for " << run.tests.size() << " tests");
   CHECK(html.size() < 5'000'000);
@@ -139,12 +159,14 @@ TEST_CASE("a report for a large catalog stays under 5 MB, decimating only what i
   size_t longest = 0;
   const std::regex line("<path class=\"line\" d=\"([^\"]*)\"");
   const std::regex number("-?[0-9]*\\.?[0-9]+");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), line); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), line); it != std::sregex_iterator();
+       ++it) {
     const std::string d = (*it)[1].str();
-    const auto numbers = static_cast<size_t>(std::distance(std::sregex_iterator(d.begin(), d.end(), number), std::sregex_iterator()));
+    const auto numbers = static_cast<size_t>(
+        std::distance(std::sregex_iterator(d.begin(), d.end(), number), std::sregex_iterator()));
     longest = std::max(longest, numbers / 2);
   }
-  CHECK(longest > 100);  // the model's lines are there...
+  CHECK(longest > 100);                  // the model's lines are there...
   CHECK(longest <= kDisplayPoints + 2);  // ...and decimated for display
 }
 
@@ -164,7 +186,8 @@ TEST_CASE("plot lines are relative path data that land on every drawn point with
   const std::string d = m[1].str();
   const std::regex number("-?[0-9]*\\.?[0-9]+");
   std::vector<double> v;
-  for (auto it = std::sregex_iterator(d.begin(), d.end(), number); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(d.begin(), d.end(), number); it != std::sregex_iterator();
+       ++it) {
     v.push_back(std::stod(it->str()));
   }
   REQUIRE(v.size() == 400);

@@ -20,7 +20,9 @@ size_t Count(const std::string& text, const std::string& what) {
 }
 
 // The <testcase ...>...</testcase> element of one test and channel.
-std::string CaseXml(const std::string& xml, const std::string& classname, const std::string& channel) {
+std::string CaseXml(const std::string& xml,
+                    const std::string& classname,
+                    const std::string& channel) {
   const std::string open = "<testcase classname=\"" + classname + "\" name=\"" + channel + "\"";
   const size_t at = xml.find(open);
   if (at == std::string::npos) return "";
@@ -38,7 +40,8 @@ TEST_CASE("one testcase per test and channel, grouped by body region") {
   CHECK_THAT(xml, Contains("<testsuite name=\"biofid.thorax\""));
   // the errored test keeps its corridor's channel
   CHECK(ReportedChannels(run.tests[4]) == std::vector<std::string>{"knee_moment"});
-  CHECK(ReportedChannels(run.tests[1]) == std::vector<std::string>{"impactor_force", "chest_deflection"});
+  CHECK(ReportedChannels(run.tests[1]) ==
+        std::vector<std::string>{"impactor_force", "chest_deflection"});
 }
 
 TEST_CASE("scores and sub-scores are properties of the channel they rate") {
@@ -56,14 +59,20 @@ TEST_CASE("scores and sub-scores are properties of the channel they rate") {
 TEST_CASE("failures where the test misses its threshold or errored, skipped where not rated") {
   const RunResult run = testing::MakeSampleRun();
   const std::string xml = RenderJUnitXml(run);
-  const std::string below = CaseXml(xml, "biofid.thorax.sample_xy_specimens_000", "chest_deflection");
-  CHECK_THAT(below, Contains("<failure type=\"below_threshold\" message=\"test score 0.380 &lt; gate threshold 0.500"));
-  const std::string errored = CaseXml(xml, "biofid.lower_extremity.sample_errored_000", "knee_moment");
+  const std::string below =
+      CaseXml(xml, "biofid.thorax.sample_xy_specimens_000", "chest_deflection");
+  CHECK_THAT(below,
+             Contains("<failure type=\"below_threshold\" message=\"test score 0.380 &lt; gate "
+                      "threshold 0.500"));
+  const std::string errored =
+      CaseXml(xml, "biofid.lower_extremity.sample_errored_000", "knee_moment");
   CHECK_THAT(errored, Contains("<failure type=\"errored\""));
   CHECK_THAT(errored, Contains("t = 42 ms in element `knee_shear`"));
-  CHECK_THAT(CaseXml(xml, "biofid.abdomen.sample_no_data_000", "belt_force"), Contains("<skipped message=\"not rated: no corridor data\"/>"));
+  CHECK_THAT(CaseXml(xml, "biofid.abdomen.sample_no_data_000", "belt_force"),
+             Contains("<skipped message=\"not rated: no corridor data\"/>"));
   // not gated: reported, never a failure
-  CHECK(CaseXml(xml, "biofid.abdomen.sample_peak_sweep_000", "belt_force").find("<failure") == std::string::npos);
+  CHECK(CaseXml(xml, "biofid.abdomen.sample_peak_sweep_000", "belt_force").find("<failure") ==
+        std::string::npos);
 
   // a channel fails exactly when the gate fails its test
   const GateVerdict v = EvaluateGate(run);
@@ -71,10 +80,12 @@ TEST_CASE("failures where the test misses its threshold or errored, skipped wher
     bool gate_fails = false;
     for (const auto& l : v.lines) gate_fails = gate_fails || (l.id == t.id && !l.ok);
     std::string classname = "biofid." + t.body_region + "." + t.id;
-    std::replace(classname.begin() + static_cast<long>(t.body_region.size()) + 8, classname.end(), '.', '_');
+    std::replace(
+        classname.begin() + static_cast<long>(t.body_region.size()) + 8, classname.end(), '.', '_');
     bool any_failure = false;
     for (const auto& ch : ReportedChannels(t)) {
-      any_failure = any_failure || CaseXml(xml, classname, ch).find("<failure") != std::string::npos;
+      any_failure =
+          any_failure || CaseXml(xml, classname, ch).find("<failure") != std::string::npos;
     }
     INFO(t.id);
     CHECK(any_failure == gate_fails);

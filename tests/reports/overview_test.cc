@@ -7,7 +7,8 @@
 namespace biofid::reports {
 namespace {
 
-TEST_CASE("grades are counted per region x subject type, per region, per subject type and overall") {
+TEST_CASE(
+    "grades are counted per region x subject type, per region, per subject type and overall") {
   const Overview o = MakeOverview(testing::MakeSampleRun({.copies = 3}));
   CHECK(o.all.counts.total() == 18);
   CHECK(o.all.counts.good == 3);       // 0.86
@@ -29,11 +30,21 @@ TEST_CASE("grades are counted per region x subject type, per region, per subject
 }
 
 TEST_CASE("sub-scores that are diagnostics get no grade") {
-  for (const char* name : {"Z", "EP", "EM", "ES", "inside_fraction", "peak_value", "peak_time", "CORA", "CC"}) {
+  for (const char* name :
+       {"Z", "EP", "EM", "ES", "inside_fraction", "peak_value", "peak_time", "CORA", "CC"}) {
     CHECK(IsGradedSubscore({name, 0.9}));
   }
-  for (const char* name : {"shift_s", "samples", "shift_samples", "peak_time_s", "peak_value_si", "DCV_si2",
-                           "value_deviation", "magnitude_error", "within_tolerance", "B_rank", "correlation"}) {
+  for (const char* name : {"shift_s",
+                           "samples",
+                           "shift_samples",
+                           "peak_time_s",
+                           "peak_value_si",
+                           "DCV_si2",
+                           "value_deviation",
+                           "magnitude_error",
+                           "within_tolerance",
+                           "B_rank",
+                           "correlation"}) {
     INFO(name);
     CHECK_FALSE(IsGradedSubscore({name, 0.5}));
   }

@@ -66,8 +66,8 @@ TEST_CASE("run records the history, report shows trends, gate compares with the 
   CHECK(trend.exit_code == 0);
   CHECK_THAT(trend.output, Contains("lebarbe2012_hub_4.3ms: 2 runs"));
 
-  const Run report = Biofid("report --results " + Q(dir / "b" / "results.json") + " --history " + Q(db) +
-                            " --out " + Q(dir / "report"));
+  const Run report = Biofid("report --results " + Q(dir / "b" / "results.json") + " --history " +
+                            Q(db) + " --out " + Q(dir / "report"));
   INFO(report.output);
   REQUIRE(report.exit_code == 0);
   const std::string html = ReadFile(dir / "report" / "index.html");
@@ -77,7 +77,8 @@ TEST_CASE("run records the history, report shows trends, gate compares with the 
   CHECK_THAT(ReadFile(dir / "report" / "junit.xml"), Contains("<testsuite name=\"biofid.thorax\""));
 
   // the same model twice: nothing moved, the gate passes against the previous run
-  const Run gate = Biofid("gate --results " + Q(dir / "b" / "results.json") + " --history " + Q(db));
+  const Run gate =
+      Biofid("gate --results " + Q(dir / "b" / "results.json") + " --history " + Q(db));
   INFO(gate.output);
   CHECK(gate.exit_code == 0);
   CHECK_THAT(gate.output, Contains(" run 1 ("));
@@ -86,9 +87,12 @@ TEST_CASE("run records the history, report shows trends, gate compares with the 
 
 TEST_CASE("the gate fails a drop against a baseline file and says what moved") {
   const fs::path dir = FreshDir("drop");
-  // a stiffer damper (5 instead of 2.5 lb*s/in) makes Kroell drop by ~0.07, still above its threshold
+  // a stiffer damper (5 instead of 2.5 lb*s/in) makes Kroell drop by ~0.07, still above its
+  // threshold
   REQUIRE(Biofid("run --quiet --only 'kroell*' --out " + Q(dir / "base")).exit_code == 0);
-  REQUIRE(Biofid("run --quiet --only 'kroell*' --set 'thorax/damping=5 lb*s/in' --out " + Q(dir / "now")).exit_code == 0);
+  REQUIRE(Biofid("run --quiet --only 'kroell*' --set 'thorax/damping=5 lb*s/in' --out " +
+                 Q(dir / "now"))
+              .exit_code == 0);
   const auto base = reports::ReadResults(dir / "base" / "results.json");
   const auto now = reports::ReadResults(dir / "now" / "results.json");
   REQUIRE(*base.tests[0].score > *now.tests[0].score + 0.02);  // the premise of this test
@@ -103,7 +107,8 @@ TEST_CASE("the gate fails a drop against a baseline file and says what moved") {
   CHECK_THAT(fail.output, Contains("gate: FAIL"));
   CHECK(Biofid(args + " --max-drop 0.5").exit_code == 0);
   CHECK(Biofid(args + " --max-drop 7").exit_code == 2);
-  CHECK(Biofid(args + " --history " + Q(dir / "h.sqlite")).exit_code == 2);  // one baseline at a time
+  CHECK(Biofid(args + " --history " + Q(dir / "h.sqlite")).exit_code ==
+        2);  // one baseline at a time
 }
 
 TEST_CASE("a baseline that lacks a test is bad input unless new tests are allowed") {
@@ -114,7 +119,9 @@ TEST_CASE("a baseline that lacks a test is bad input unless new tests are allowe
                            Q(dir / "base" / "results.json");
   const Run lacks = Biofid(args);
   CHECK(lacks.exit_code == 2);
-  CHECK_THAT(lacks.output, Contains("tests = \"kroell1971_hub_16mph\": the baseline has no result for this test"));
+  CHECK_THAT(
+      lacks.output,
+      Contains("tests = \"kroell1971_hub_16mph\": the baseline has no result for this test"));
   const Run allowed = Biofid(args + " --allow-new-tests");
   CHECK(allowed.exit_code == 0);
   CHECK_THAT(allowed.output, Contains("new: not in the baseline"));
@@ -124,16 +131,20 @@ TEST_CASE("a locked or corrupt history stops the run before anything is written"
   const fs::path dir = FreshDir("bad_history");
   SECTION("locked by another writer") {
     const fs::path db = dir / "h.sqlite";
-    REQUIRE(Biofid("run --quiet --only 'lebarbe*' --history " + Q(db) + " --out " + Q(dir / "first")).exit_code == 0);
+    REQUIRE(
+        Biofid("run --quiet --only 'lebarbe*' --history " + Q(db) + " --out " + Q(dir / "first"))
+            .exit_code == 0);
     sqlite3* other = nullptr;
     REQUIRE(sqlite3_open(db.c_str(), &other) == SQLITE_OK);
     REQUIRE(sqlite3_exec(other, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) == SQLITE_OK);
-    const Run run = Biofid("run --quiet --history " + Q(db) + " --out " + Q(dir / "out"), "BIOFID_HISTORY_TIMEOUT_MS=200");
+    const Run run = Biofid("run --quiet --history " + Q(db) + " --out " + Q(dir / "out"),
+                           "BIOFID_HISTORY_TIMEOUT_MS=200");
     sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
     sqlite3_close(other);
     INFO(run.output);
     CHECK(run.exit_code == 2);
-    CHECK_THAT(run.output, Contains(db.string() + ": the history database is locked by another process"));
+    CHECK_THAT(run.output,
+               Contains(db.string() + ": the history database is locked by another process"));
     CHECK_FALSE(fs::exists(dir / "out"));
     // the history still has exactly its one finished run
     const auto runs = reports::History(db, reports::History::kRead).ListRuns(0);
@@ -163,11 +174,14 @@ TEST_CASE("a locked or corrupt history stops the run before anything is written"
 TEST_CASE("the gate needs a finished run in the history other than this one") {
   const fs::path dir = FreshDir("only_run");
   const fs::path db = dir / "h.sqlite";
-  REQUIRE(Biofid("run --quiet --only 'lebarbe*' --history " + Q(db) + " --out " + Q(dir / "a")).exit_code == 0);
-  const Run gate = Biofid("gate --results " + Q(dir / "a" / "results.json") + " --history " + Q(db));
+  REQUIRE(Biofid("run --quiet --only 'lebarbe*' --history " + Q(db) + " --out " + Q(dir / "a"))
+              .exit_code == 0);
+  const Run gate =
+      Biofid("gate --results " + Q(dir / "a" / "results.json") + " --history " + Q(db));
   CHECK(gate.exit_code == 2);
   CHECK_THAT(gate.output, Contains("holds no finished run to compare with"));
-  CHECK(Biofid("gate --results " + Q(dir / "a" / "results.json") + " --history " + Q(db) + " --baseline-run 1")
+  CHECK(Biofid("gate --results " + Q(dir / "a" / "results.json") + " --history " + Q(db) +
+               " --baseline-run 1")
             .exit_code == 0);
 }
 
@@ -179,7 +193,9 @@ TEST_CASE("history --record imports a results file; a truncated one changes noth
   CHECK(record.exit_code == 0);
   CHECK_THAT(record.output, Contains("as run 1"));
   // again: the same run, replaced, not doubled
-  REQUIRE(Biofid("history --db " + Q(db) + " --record " + Q(dir / "a" / "results.json")).exit_code == 0);
+  REQUIRE(
+      Biofid("history --db " + Q(db) + " --record " + Q(dir / "a" / "results.json")).exit_code ==
+      0);
   CHECK(reports::History(db, reports::History::kRead).ListRuns(0).size() == 1);
 
   const std::string text = ReadFile(dir / "a" / "results.json");

@@ -27,13 +27,20 @@ TEST_CASE("the Markdown report has the overview, every test and links to plot fi
   const std::string md = ReadFile(files.markdown);
   CHECK_THAT(md, Contains("## Overview"));
   CHECK_THAT(md, Contains("**Overall biofidelity score: 0.690 (fair)** over 4 rated of 6 tests."));
-  CHECK_THAT(md, Contains("| body region | subjects | excellent | good | fair | poor | not rated | errored |"));
+  CHECK_THAT(
+      md,
+      Contains(
+          "| body region | subjects | excellent | good | fair | poor | not rated | errored |"));
   CHECK_THAT(md, Contains("| neck | volunteer | 1 | 0 | 0 | 0 | 0 | 0 | 1 | 0 | 0.970 |"));
-  CHECK_THAT(md, Contains("- `sample_errored_000`: simulation failed at t = 42 ms in element `knee_shear`"));
+  CHECK_THAT(
+      md,
+      Contains("- `sample_errored_000`: simulation failed at t = 42 ms in element `knee_shear`"));
   for (const auto& t : run.tests) CHECK_THAT(md, Contains("<a id=\"" + t.id + "\"></a>"));
   CHECK_THAT(md, Contains("[doi:10.4271/710851](https://doi.org/10.4271/710851)"));
-  CHECK_THAT(md, Contains("| iso18571 | force | 1 | 0.860 | good | Z 0.9 (good); EP 0.95 (excellent);"));
-  CHECK_THAT(md, Contains("| VCmax | 0.62 m/s | 1 m/s | 0.62 | 12.0 % AIS3+ thorax | Viano & Lau 1988 |"));
+  CHECK_THAT(
+      md, Contains("| iso18571 | force | 1 | 0.860 | good | Z 0.9 (good); EP 0.95 (excellent);"));
+  CHECK_THAT(
+      md, Contains("| VCmax | 0.62 m/s | 1 m/s | 0.62 | 12.0 % AIS3+ thorax | Viano & Lau 1988 |"));
   CHECK_THAT(md, Contains("Sample test sample_time_band_000 &lt;with & markup&gt;"));
 
   size_t links = 0;

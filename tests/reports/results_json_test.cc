@@ -38,7 +38,8 @@ TEST_CASE("a band built from specimen curves keeps them and how it was built") {
   RunResult run = testing::MakeSampleRun();
   auto& band = run.tests[0].corridors[0];
   corridors::SpecimenSet set;
-  set.curves.push_back(testing::CurveOf("S1", Dimension::Time(), Dimension::Force(), {0, 0.01, 0.02}, {0, 4000, 0}));
+  set.curves.push_back(
+      testing::CurveOf("S1", Dimension::Time(), Dimension::Force(), {0, 0.01, 0.02}, {0, 4000, 0}));
   band.specimens = set;
   band.construction = "ARCGen: characteristic average, 1 SD ellipse envelope";
   const RunResult back = ParseResults(ResultsToJson(run), "mem.json");

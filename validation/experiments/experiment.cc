@@ -7,7 +7,8 @@
 
 namespace biofid::validation {
 
-std::unique_ptr<Experiment> MakeExperiment(const TestCase& test, const solver::BodyModel& model,
+std::unique_ptr<Experiment> MakeExperiment(const TestCase& test,
+                                           const solver::BodyModel& model,
                                            Diagnostics* diag) {
   const auto part = model.parts.find(test.model.part);
   if (part == model.parts.end()) return nullptr;  // reported by the catalog loader
@@ -18,7 +19,8 @@ std::unique_ptr<Experiment> MakeExperiment(const TestCase& test, const solver::B
   if (kind == "multibody" && test.setup.Kinds().size() == 1) {
     if (test.setup.hub_impact) return MakeHubImpactOnPart(test, model, diag);
     if (test.setup.table_top) return MakeTableTop(test, model, diag);
-    if (test.setup.three_point_bending || test.setup.four_point_bending) return MakeBending(test, model, diag);
+    if (test.setup.three_point_bending || test.setup.four_point_bending)
+      return MakeBending(test, model, diag);
     if (test.setup.knee_impact) return MakeKneeImpact(test, model, diag);
     if (test.setup.indentation) return MakeIndentation(test, model, diag);
   }
@@ -26,8 +28,8 @@ std::unique_ptr<Experiment> MakeExperiment(const TestCase& test, const solver::B
   diag->Add({.file = test.file,
              .key = "setup",
              .value = kinds.empty() ? "" : kinds.front(),
-             .rule = fmt::format("the body-model part '{}' (kind {}) cannot run this setup",
-                                 test.model.part, kind),
+             .rule = fmt::format(
+                 "the body-model part '{}' (kind {}) cannot run this setup", test.model.part, kind),
              .fix = "see docs/catalog-format.md for the setups each part supports"});
   return nullptr;
 }

@@ -45,7 +45,8 @@ class Experiment {
 
 // The experiment for a test case, or null with diagnostics (unknown setup/part combination,
 // or setup values the part cannot run) located in `test.file`.
-std::unique_ptr<Experiment> MakeExperiment(const TestCase& test, const solver::BodyModel& model,
+std::unique_ptr<Experiment> MakeExperiment(const TestCase& test,
+                                           const solver::BodyModel& model,
                                            Diagnostics* diag);
 
 }  // namespace biofid::validation

@@ -16,20 +16,20 @@ struct Risk {
 };
 
 struct Limit {
-  std::string name;    // e.g. "FMVSS 208", "Euro NCAP higher performance"
-  double value;        // in the criterion's unit
+  std::string name;  // e.g. "FMVSS 208", "Euro NCAP higher performance"
+  double value;      // in the criterion's unit
   std::string source;
 };
 
 struct CriterionResult {
-  std::string criterion;      // "HIC15", "RTI", ...
-  double value = 0;           // in `unit`
-  std::string unit;           // "1" for dimensionless, else the display unit ("g", "mm", ...)
-  double time = 0;            // s, when the value occurs (window start for windowed criteria)
-  double time_end = 0;        // s, window end (= time for instantaneous criteria)
+  std::string criterion;  // "HIC15", "RTI", ...
+  double value = 0;       // in `unit`
+  std::string unit;       // "1" for dimensionless, else the display unit ("g", "mm", ...)
+  double time = 0;        // s, when the value occurs (window start for windowed criteria)
+  double time_end = 0;    // s, window end (= time for instantaneous criteria)
   std::vector<Risk> risks;
   std::vector<Limit> limits;
-  std::string source;         // definition of the criterion
+  std::string source;  // definition of the criterion
   std::vector<std::string> notes;
 };
 

@@ -18,15 +18,20 @@ constexpr double kMaxPairs = 2e9;
 
 void RequireDimension(const Signal& s, Dimension d, const char* what) {
   if (s.dimension == d) return;
-  ThrowInputError({.file = s.name, .key = what, .value = s.dimension.Name(),
-                   .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
+  ThrowInputError(
+      {.file = s.name,
+       .key = what,
+       .value = s.dimension.Name(),
+       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
 }
 
 // Exact integral of the piecewise-linear a from t[0] to any time.
 class PiecewiseLinear {
  public:
-  PiecewiseLinear(const std::vector<double>& t, const std::vector<double>& a) : t_(t), a_(a), c_(t.size(), 0.0) {
-    for (size_t i = 1; i < t.size(); ++i) c_[i] = c_[i - 1] + 0.5 * (a[i] + a[i - 1]) * (t[i] - t[i - 1]);
+  PiecewiseLinear(const std::vector<double>& t, const std::vector<double>& a)
+      : t_(t), a_(a), c_(t.size(), 0.0) {
+    for (size_t i = 1; i < t.size(); ++i)
+      c_[i] = c_[i - 1] + 0.5 * (a[i] + a[i - 1]) * (t[i] - t[i - 1]);
   }
   double At(size_t i) const { return c_[i]; }
   double Integral(double time) const {
@@ -74,7 +79,8 @@ CriterionResult CalcHic(const Signal& acceleration, double max_window) {
   RequireValidSignal(acceleration, "head acceleration", 2);
   RequireDimension(acceleration, Dimension::Acceleration(), "head acceleration");
   if (!(max_window > 0) || !std::isfinite(max_window)) {
-    ThrowInputError({.key = "HIC window", .value = fmt::format("{} s", max_window), .rule = "must be > 0"});
+    ThrowInputError(
+        {.key = "HIC window", .value = fmt::format("{} s", max_window), .rule = "must be > 0"});
   }
   const std::vector<double>& t = acceleration.time;
   std::vector<double> a(acceleration.value);
@@ -85,11 +91,14 @@ CriterionResult CalcHic(const Signal& acceleration, double max_window) {
   // the pair search costs N x (samples per window): refuse what would run for minutes
   const double per_window = max_window / ((t.back() - t.front()) / static_cast<double>(n - 1));
   if (static_cast<double>(n) * std::min(per_window, static_cast<double>(n)) > kMaxPairs) {
-    ThrowInputError({.file = acceleration.name, .key = "head acceleration",
-                     .value = fmt::format("{} samples, {:.0f} per window", n, per_window),
-                     .rule = fmt::format("HIC's window search would take {:.2g} evaluations (at most {:.0e})",
-                                         static_cast<double>(n) * per_window, kMaxPairs),
-                     .fix = "filter (CFC 1000) and resample to 10-20 kHz first, as SAE J211 does"});
+    ThrowInputError(
+        {.file = acceleration.name,
+         .key = "head acceleration",
+         .value = fmt::format("{} samples, {:.0f} per window", n, per_window),
+         .rule = fmt::format("HIC's window search would take {:.2g} evaluations (at most {:.0e})",
+                             static_cast<double>(n) * per_window,
+                             kMaxPairs),
+         .fix = "filter (CFC 1000) and resample to 10-20 kHz first, as SAE J211 does"});
   }
 
   double best = 0;
@@ -106,7 +115,9 @@ CriterionResult CalcHic(const Signal& acceleration, double max_window) {
     const double lo1 = t[bi > 0 ? bi - 1 : 0], hi1 = t[std::min(bi + 1, n - 1)];
     const double lo2 = t[bj > 0 ? bj - 1 : 0], hi2 = t[std::min(bj + 1, n - 1)];
     // coordinate-wise golden sections: slide the window, then move each end alone
-    auto hic = [&](double from, double to) { return HicOf(v.Integral(to) - v.Integral(from), to - from); };
+    auto hic = [&](double from, double to) {
+      return HicOf(v.Integral(to) - v.Integral(from), to - from);
+    };
     for (int round = 0; round < 30; ++round) {
       double x = 0;
       const double s_lo = std::max(lo1 - t1, lo2 - t2), s_hi = std::min(hi1 - t1, hi2 - t2);
@@ -134,17 +145,21 @@ CriterionResult CalcHic(const Signal& acceleration, double max_window) {
   r.unit = "1";
   r.time = t1;
   r.time_end = t2;
-  r.source = "Versace 1971; FMVSS 208 (49 CFR 571.208 S6.2): max over windows <= W of "
-             "(t2 - t1) [mean acceleration in g]^2.5";
+  r.source =
+      "Versace 1971; FMVSS 208 (49 CFR 571.208 S6.2): max over windows <= W of "
+      "(t2 - t1) [mean acceleration in g]^2.5";
   if (is15) {
-    r.risks.push_back({"AIS3+", best > 0 ? NormalCdf((std::log(best) - 7.45231) / 0.73998) : 0.0,
+    r.risks.push_back({"AIS3+",
+                       best > 0 ? NormalCdf((std::log(best) - 7.45231) / 0.73998) : 0.0,
                        "NHTSA (Eppinger et al. 1999; NCAP, 73 FR 40016, 2008): "
                        "Phi((ln HIC15 - 7.45231) / 0.73998)"});
     r.limits.push_back({"FMVSS 208 (50th male)", 700, "49 CFR 571.208 S6.2"});
   }
   if (is36) {
-    r.risks.push_back({"AIS4+", best > 0 ? 1.0 / (1.0 + std::exp(4.9 + 200.0 / best - 0.00351 * best)) : 0.0,
-                       "Prasad and Mertz 1985 (SAE 851246): 1 / (1 + exp(4.9 + 200/HIC - 0.00351 HIC))"});
+    r.risks.push_back(
+        {"AIS4+",
+         best > 0 ? 1.0 / (1.0 + std::exp(4.9 + 200.0 / best - 0.00351 * best)) : 0.0,
+         "Prasad and Mertz 1985 (SAE 851246): 1 / (1 + exp(4.9 + 200/HIC - 0.00351 HIC))"});
     r.limits.push_back({"FMVSS 208 (1997, 50th male)", 1000, "49 CFR 571.208"});
   }
   return r;
@@ -160,7 +175,8 @@ CriterionResult CalcBric(const Signal& wx, const Signal& wy, const Signal& wz) {
       if (std::abs(s[k]->value[i]) > w[k]) w[k] = std::abs(s[k]->value[i]), when[k] = s[k]->time[i];
     }
   }
-  const double bric = std::sqrt(std::pow(w[0] / 66.25, 2) + std::pow(w[1] / 56.45, 2) + std::pow(w[2] / 42.87, 2));
+  const double bric =
+      std::sqrt(std::pow(w[0] / 66.25, 2) + std::pow(w[1] / 56.45, 2) + std::pow(w[2] / 42.87, 2));
   CriterionResult r{.criterion = "BrIC", .value = bric, .unit = "1"};
   r.time = std::min({when[0], when[1], when[2]});
   r.time_end = std::max({when[0], when[1], when[2]});
@@ -172,7 +188,8 @@ CriterionResult CalcBric(const Signal& wx, const Signal& wy, const Signal& wz) {
     const double x = std::max(0.0, bric - 0.523) / scales[k];
     r.risks.push_back({fmt::format("AIS{}+", k + 2), 1.0 - std::exp(-std::pow(x, 1.8)), src});
   }
-  r.notes.push_back("component maxima are taken independently (they need not occur at the same time)");
+  r.notes.push_back(
+      "component maxima are taken independently (they need not occur at the same time)");
   return r;
 }
 

@@ -14,8 +14,11 @@ namespace {
 
 void RequireDimension(const Signal& s, Dimension d, const char* what) {
   if (s.dimension == d) return;
-  ThrowInputError({.file = s.name, .key = what, .value = s.dimension.Name(),
-                   .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
+  ThrowInputError(
+      {.file = s.name,
+       .key = what,
+       .value = s.dimension.Name(),
+       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
 }
 
 void RequireTibiaInputs(const Signal& f, const Signal& mx, const Signal& my) {
@@ -26,7 +29,8 @@ void RequireTibiaInputs(const Signal& f, const Signal& mx, const Signal& my) {
   RequireDimension(mx, Dimension::Moment(), "tibia moment x");
   RequireDimension(my, Dimension::Moment(), "tibia moment y");
   if (f.size() > 1 && (!SameTimeGrid(f, mx) || !SameTimeGrid(f, my))) {
-    ThrowInputError({.file = mx.name, .key = "tibia moments",
+    ThrowInputError({.file = mx.name,
+                     .key = "tibia moments",
                      .rule = "must be sampled at the same times as the axial force",
                      .fix = "resample all three onto one grid"});
   }
@@ -42,8 +46,9 @@ CriterionResult CalcRevisedTibiaIndex(const Signal& f, const Signal& mx, const S
     const double rti = std::max(0.0, f.value[i]) / 12000.0 + m / 240.0;
     if (rti > r.value) r.value = rti, r.time = r.time_end = f.time[i];
   }
-  r.source = "Kuppa et al. 2001 (17th ESV): RTI = F/12 kN + M/240 N m, F compressive axial force, "
-             "M resultant bending moment (literature 001 prints the constants swapped)";
+  r.source =
+      "Kuppa et al. 2001 (17th ESV): RTI = F/12 kN + M/240 N m, F compressive axial force, "
+      "M resultant bending moment (literature 001 prints the constants swapped)";
   r.notes.push_back("no risk function implemented (see validation/injury/lower_extremity.h)");
   return r;
 }
@@ -69,7 +74,8 @@ CriterionResult CalcFemurForce(const Signal& f) {
     if (f.value[i] / 1e3 > r.value) r.value = f.value[i] / 1e3, r.time = r.time_end = f.time[i];
   }
   r.source = "largest axial femur compression";
-  r.risks.push_back({"AIS2+ (knee-thigh-hip)", 1.0 / (1.0 + std::exp(5.7949 - 0.5196 * r.value)),
+  r.risks.push_back({"AIS2+ (knee-thigh-hip)",
+                     1.0 / (1.0 + std::exp(5.7949 - 0.5196 * r.value)),
                      "NHTSA NCAP 2008 (73 FR 40016): 1 / (1 + exp(5.7949 - 0.5196 F)), F in kN"});
   r.limits.push_back({"FMVSS 208 (50th male)", 10.0, "49 CFR 571.208 S6.5"});
   return r;
@@ -81,14 +87,17 @@ double SlidingScore(double value, const SlidingScale& s) {
   return (s.lower - value) / (s.lower - s.higher);
 }
 
-KneeResult CalcKnee(const Signal& shear, const Signal& bending, const SlidingScale& shear_mm,
+KneeResult CalcKnee(const Signal& shear,
+                    const Signal& bending,
+                    const SlidingScale& shear_mm,
                     const SlidingScale& bending_deg) {
   RequireValidSignal(shear, "knee shear displacement", 1);
   RequireValidSignal(bending, "knee bending angle", 1);
   RequireDimension(shear, Dimension::Length(), "knee shear displacement");
   RequireDimension(bending, Dimension::Angle(), "knee bending angle");
   if (!(shear_mm.higher <= shear_mm.lower) || !(bending_deg.higher <= bending_deg.lower)) {
-    ThrowInputError({.key = "knee limits", .rule = "the higher-performance limit must not exceed the upper limit"});
+    ThrowInputError({.key = "knee limits",
+                     .rule = "the higher-performance limit must not exceed the upper limit"});
   }
   KneeResult k;
   k.shear = {.criterion = "knee shear displacement", .unit = "mm"};
@@ -99,7 +108,8 @@ KneeResult CalcKnee(const Signal& shear, const Signal& bending, const SlidingSca
   k.bending = {.criterion = "knee bending angle", .unit = "deg"};
   for (size_t i = 0; i < bending.size(); ++i) {
     const double v = std::abs(bending.value[i]) * 180.0 / std::numbers::pi;
-    if (v > k.bending.value) k.bending.value = v, k.bending.time = k.bending.time_end = bending.time[i];
+    if (v > k.bending.value)
+      k.bending.value = v, k.bending.time = k.bending.time_end = bending.time[i];
   }
   const std::string src = "Euro NCAP pedestrian legform limits as quoted in literature 003 [34]";
   k.shear.source = "largest |knee shear displacement|";

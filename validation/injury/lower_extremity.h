@@ -31,7 +31,9 @@
 namespace biofid::validation::injury {
 
 // Axial tibia force [N] (compression positive) and bending moments [N m], same time grid.
-CriterionResult CalcRevisedTibiaIndex(const Signal& axial_force, const Signal& mx, const Signal& my);
+CriterionResult CalcRevisedTibiaIndex(const Signal& axial_force,
+                                      const Signal& mx,
+                                      const Signal& my);
 CriterionResult CalcTibiaIndex(const Signal& axial_force, const Signal& mx, const Signal& my);
 
 // Axial femur force [N], compression positive.
@@ -51,7 +53,8 @@ struct KneeResult {
   double bending_score = 0;
 };
 // Knee shear displacement [m] and bending angle [rad].
-KneeResult CalcKnee(const Signal& shear_displacement, const Signal& bending_angle,
+KneeResult CalcKnee(const Signal& shear_displacement,
+                    const Signal& bending_angle,
                     const SlidingScale& shear_limits_mm = {3.5, 6.0},
                     const SlidingScale& bending_limits_deg = {15.0, 15.0});
 

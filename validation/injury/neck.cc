@@ -13,8 +13,11 @@ namespace {
 
 void RequireDimension(const Signal& s, Dimension d, const char* what) {
   if (s.dimension == d) return;
-  ThrowInputError({.file = s.name, .key = what, .value = s.dimension.Name(),
-                   .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
+  ThrowInputError(
+      {.file = s.name,
+       .key = what,
+       .value = s.dimension.Name(),
+       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
 }
 
 }  // namespace
@@ -25,7 +28,8 @@ CriterionResult CalcNij(const Signal& fz, const Signal& my, const NijIntercepts&
   RequireDimension(fz, Dimension::Force(), "neck axial force");
   RequireDimension(my, Dimension::Moment(), "neck moment");
   if (!SameTimeGrid(fz, my) && !(fz.size() == 1 && my.size() == 1)) {
-    ThrowInputError({.file = my.name, .key = "neck moment",
+    ThrowInputError({.file = my.name,
+                     .key = "neck moment",
                      .rule = "must be sampled at the same times as the axial force",
                      .fix = "resample both onto one grid"});
   }
@@ -36,8 +40,8 @@ CriterionResult CalcNij(const Signal& fz, const Signal& my, const NijIntercepts&
   std::string which = "NTE";
   for (size_t i = 0; i < fz.size(); ++i) {
     const double f = fz.value[i], m = my.value[i];
-    const double n = (f >= 0 ? f / c.tension : -f / c.compression) +
-                     (m >= 0 ? m / c.flexion : -m / c.extension);
+    const double n =
+        (f >= 0 ? f / c.tension : -f / c.compression) + (m >= 0 ? m / c.flexion : -m / c.extension);
     if (n > r.value) {
       r.value = n;
       r.time = r.time_end = fz.time[i];
@@ -45,10 +49,15 @@ CriterionResult CalcNij(const Signal& fz, const Signal& my, const NijIntercepts&
     }
   }
   r.notes.push_back("load case " + which);
-  r.source = fmt::format("Eppinger et al. 1999 (NHTSA); FMVSS 208 S6.6: intercepts {:g} N tension, "
-                         "{:g} N compression, {:g} N m flexion, {:g} N m extension",
-                         c.tension, c.compression, c.flexion, c.extension);
-  r.risks.push_back({"AIS3+", 1.0 / (1.0 + std::exp(3.2269 - 1.9688 * r.value)),
+  r.source = fmt::format(
+      "Eppinger et al. 1999 (NHTSA); FMVSS 208 S6.6: intercepts {:g} N tension, "
+      "{:g} N compression, {:g} N m flexion, {:g} N m extension",
+      c.tension,
+      c.compression,
+      c.flexion,
+      c.extension);
+  r.risks.push_back({"AIS3+",
+                     1.0 / (1.0 + std::exp(3.2269 - 1.9688 * r.value)),
                      "NHTSA NCAP 2008 (73 FR 40016): 1 / (1 + exp(3.2269 - 1.9688 Nij))"});
   r.limits.push_back({"FMVSS 208", 1.0, "49 CFR 571.208 S6.6"});
   return r;
@@ -62,8 +71,9 @@ CriterionResult CalcNeckElongation(const Signal& length) {
     const double e = (length.value[i] - length.value[0]) * 1e3;
     if (e > r.value) r.value = e, r.time = r.time_end = length.time[i];
   }
-  r.source = "largest increase of the neck landmark distance over its initial value "
-             "(literature 004: posterior T1 spinous process to posterior atlanto-occipital membrane)";
+  r.source =
+      "largest increase of the neck landmark distance over its initial value "
+      "(literature 004: posterior T1 spinous process to posterior atlanto-occipital membrane)";
   r.notes.push_back("no injury threshold is published with this measure; for comparison only");
   return r;
 }

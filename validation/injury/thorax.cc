@@ -15,8 +15,11 @@ constexpr double kG = 9.80665;
 
 void RequireDimension(const Signal& s, Dimension d, const char* what) {
   if (s.dimension == d) return;
-  ThrowInputError({.file = s.name, .key = what, .value = s.dimension.Name(),
-                   .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
+  ThrowInputError(
+      {.file = s.name,
+       .key = what,
+       .value = s.dimension.Name(),
+       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
 }
 
 // Time the piecewise-linear signal spends above `level`.
@@ -40,10 +43,12 @@ CriterionResult CalcClip(const Signal& acceleration, double duration) {
   RequireValidSignal(acceleration, "chest acceleration", 2);
   RequireDimension(acceleration, Dimension::Acceleration(), "chest acceleration");
   if (!(duration > 0)) {
-    ThrowInputError({.key = "clip duration", .value = fmt::format("{} s", duration), .rule = "must be > 0"});
+    ThrowInputError(
+        {.key = "clip duration", .value = fmt::format("{} s", duration), .rule = "must be > 0"});
   }
   double hi = *std::max_element(acceleration.value.begin(), acceleration.value.end());
-  double lo = std::min(0.0, *std::min_element(acceleration.value.begin(), acceleration.value.end()));
+  double lo =
+      std::min(0.0, *std::min_element(acceleration.value.begin(), acceleration.value.end()));
   CriterionResult r{.criterion = fmt::format("{:g} ms clip", duration * 1e3), .unit = "g"};
   r.source = "FMVSS 208 S6.3 (49 CFR 571.208): level exceeded for a cumulative duration";
   r.limits.push_back({"FMVSS 208 (50th male)", 60.0, "49 CFR 571.208 S6.3"});
@@ -65,11 +70,15 @@ CriterionResult CalcChestDeflection(const Signal& deflection) {
   RequireDimension(deflection, Dimension::Length(), "chest deflection");
   const auto it = std::max_element(deflection.value.begin(), deflection.value.end());
   const size_t i = static_cast<size_t>(it - deflection.value.begin());
-  CriterionResult r{.criterion = "chest deflection", .value = *it * 1e3, .unit = "mm",
-                    .time = deflection.time[i], .time_end = deflection.time[i]};
+  CriterionResult r{.criterion = "chest deflection",
+                    .value = *it * 1e3,
+                    .unit = "mm",
+                    .time = deflection.time[i],
+                    .time_end = deflection.time[i]};
   r.source = "largest compression of the chest (positive = compression)";
   const double d = std::max(0.0, r.value);
-  r.risks.push_back({"AIS3+", 1.0 / (1.0 + std::exp(10.5456 - 1.568 * std::pow(d, 0.4612))),
+  r.risks.push_back({"AIS3+",
+                     1.0 / (1.0 + std::exp(10.5456 - 1.568 * std::pow(d, 0.4612))),
                      "NHTSA NCAP 2008 (73 FR 40016), Hybrid III 50th male: "
                      "1 / (1 + exp(10.5456 - 1.568 D^0.4612)), D in mm"});
   r.limits.push_back({"FMVSS 208 (50th male)", 63.0, "49 CFR 571.208 S6.4"});
@@ -81,7 +90,8 @@ CriterionResult CalcViscousCriterion(const Signal& deflection, const VcOptions& 
   RequireDimension(deflection, Dimension::Length(), "chest deflection");
   const double h = RequireUniformStep(deflection, "chest deflection");
   if (!(o.scale > 0) || !(o.depth > 0)) {
-    ThrowInputError({.key = "VC", .value = fmt::format("scale {}, depth {} m", o.scale, o.depth),
+    ThrowInputError({.key = "VC",
+                     .value = fmt::format("scale {}, depth {} m", o.scale, o.depth),
                      .rule = "scale and chest depth must be > 0"});
   }
   const std::vector<double>& d = deflection.value;
@@ -92,11 +102,16 @@ CriterionResult CalcViscousCriterion(const Signal& deflection, const VcOptions& 
     const double vc = o.scale * v * d[i] / o.depth;
     if (vc > best) best = vc, at = i;
   }
-  CriterionResult r{.criterion = "VC", .value = best, .unit = "m/s", .time = deflection.time[at],
+  CriterionResult r{.criterion = "VC",
+                    .value = best,
+                    .unit = "m/s",
+                    .time = deflection.time[at],
                     .time_end = deflection.time[at]};
-  r.source = fmt::format("Lau and Viano 1986 (SAE 861882); ECE R94 Annex 4: VC = s V D/b, 5-point "
-                         "velocity, s = {:g}, b = {:g} m",
-                         o.scale, o.depth);
+  r.source = fmt::format(
+      "Lau and Viano 1986 (SAE 861882); ECE R94 Annex 4: VC = s V D/b, 5-point "
+      "velocity, s = {:g}, b = {:g} m",
+      o.scale,
+      o.depth);
   r.limits.push_back({"ECE R94", 1.0, "UN ECE Regulation 94, Annex 4"});
   return r;
 }

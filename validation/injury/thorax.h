@@ -12,9 +12,9 @@
 // Viscous criterion (Lau and Viano 1986, "The viscous criterion", SAE 861882; the form of
 // ECE R94 Annex 4 and Euro NCAP):
 //   VC(t) = s * V(t) * C(t),  C = D / b,  V = dD/dt
-// with V by the 5-point formula of ECE R94: V(t) = (8 (D(t+h) - D(t-h)) - (D(t+2h) - D(t-2h))) / (12 h)
-// on uniformly sampled D (the two first and last samples have no V and are skipped). Defaults:
-// Hybrid III 50th male, s = 1.3, b = 0.229 m (ECE R94). VC_max is reported in m/s. Limit:
+// with V by the 5-point formula of ECE R94: V(t) = (8 (D(t+h) - D(t-h)) - (D(t+2h) - D(t-2h))) /
+// (12 h) on uniformly sampled D (the two first and last samples have no V and are skipped).
+// Defaults: Hybrid III 50th male, s = 1.3, b = 0.229 m (ECE R94). VC_max is reported in m/s. Limit:
 // 1.0 m/s (ECE R94; Lau and Viano: VC = 1.0 m/s ~ 25 % risk of AIS4+ thoracic injury).
 // No risk curve is given: the published logistic curves vary with the test mode and were not
 // available to us in a checked form.
@@ -32,8 +32,8 @@ CriterionResult CalcClip(const Signal& acceleration, double duration = 0.003);
 CriterionResult CalcChestDeflection(const Signal& deflection);
 
 struct VcOptions {
-  double scale = 1.3;   // s
-  double depth = 0.229; // b [m]
+  double scale = 1.3;    // s
+  double depth = 0.229;  // b [m]
 };
 // Chest deflection [m], compression positive, uniformly sampled, >= 5 samples.
 CriterionResult CalcViscousCriterion(const Signal& deflection, const VcOptions& options = {});

@@ -20,8 +20,10 @@ using Locator = YamlLocator;
 std::string Index(size_t i) { return YamlIndex(i); }
 
 // Loads the curves a corridor names from its data file.
-std::optional<corridors::Corridor> BuildCorridor(const CorridorSpec& spec, const corridors::DataFile& data,
-                                                 Dimension x_dim, Dimension y_dim) {
+std::optional<corridors::Corridor> BuildCorridor(const CorridorSpec& spec,
+                                                 const corridors::DataFile& data,
+                                                 Dimension x_dim,
+                                                 Dimension y_dim) {
   corridors::Corridor c{.id = spec.id, .x_dimension = x_dim, .y_dimension = y_dim, .shape = {}};
   auto curve = [&](const std::optional<std::string>& name) {
     return data.ReadCurve(*name, x_dim, y_dim);
@@ -38,7 +40,8 @@ std::optional<corridors::Corridor> BuildCorridor(const CorridorSpec& spec, const
     }
   } else if (spec.kind == "specimens") {
     corridors::SpecimenSet set{.curves = {}, .time_history = x_dim == Dimension::Time()};
-    for (const auto& name : *spec.specimens) set.curves.push_back(data.ReadCurve(name, x_dim, y_dim));
+    for (const auto& name : *spec.specimens)
+      set.curves.push_back(data.ReadCurve(name, x_dim, y_dim));
     c.shape = std::move(set);
   }
   return c;
@@ -46,19 +49,28 @@ std::optional<corridors::Corridor> BuildCorridor(const CorridorSpec& spec, const
 
 class TestCaseChecker {
  public:
-  TestCaseChecker(const YAML::Node& root, const std::string& file, Catalog* catalog,
-                  const CatalogOptions& options, Diagnostics* diag)
+  TestCaseChecker(const YAML::Node& root,
+                  const std::string& file,
+                  Catalog* catalog,
+                  const CatalogOptions& options,
+                  Diagnostics* diag)
       : at_(root, file), catalog_(catalog), options_(options), diag_(diag) {}
 
   void Check(LoadedTestCase* t) {
     TestCase& s = t->spec;
     const auto kinds = s.setup.Kinds();
     if (kinds.size() != 1) {
-      diag_->Add(at_.At({"setup"}, "setup", "", fmt::format("must hold exactly one kind of setup, holds {}", kinds.size())));
+      diag_->Add(
+          at_.At({"setup"},
+                 "setup",
+                 "",
+                 fmt::format("must hold exactly one kind of setup, holds {}", kinds.size())));
     }
     if (s.processing.cfc && *s.processing.cfc != 60 && *s.processing.cfc != 180 &&
         *s.processing.cfc != 600 && *s.processing.cfc != 1000) {
-      diag_->Add(at_.At({"processing", "cfc"}, "processing.cfc", std::to_string(*s.processing.cfc),
+      diag_->Add(at_.At({"processing", "cfc"},
+                        "processing.cfc",
+                        std::to_string(*s.processing.cfc),
                         "must be one of the SAE J211 classes 60, 180, 600, 1000"));
     }
     t->body_model = BodyModelFor(s.model.body_model);
@@ -67,7 +79,9 @@ class TestCaseChecker {
       std::vector<std::string> parts;
       for (const auto& [name, _] : t->body_model->parts) parts.push_back(name);
       const std::string guess = DidYouMean(s.model.part, parts);
-      diag_->Add(at_.At({"model", "part"}, "model.part", s.model.part,
+      diag_->Add(at_.At({"model", "part"},
+                        "model.part",
+                        s.model.part,
                         fmt::format("no such part in body model '{}'", s.model.body_model),
                         guess.empty() ? fmt::format("parts: {}", fmt::join(parts, ", "))
                                       : fmt::format("did you mean '{}'?", guess)));
@@ -91,7 +105,9 @@ class TestCaseChecker {
     const auto path = ResolveDataPath(options_.models_dir / (name + ".yaml"));
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
-      diag_->Add(at_.At({"model", "body_model"}, "model.body_model", name,
+      diag_->Add(at_.At({"model", "body_model"},
+                        "model.body_model",
+                        name,
                         fmt::format("no body model file {}", path.string())));
       catalog_->body_models.erase(name);
       return nullptr;
@@ -124,27 +140,36 @@ class TestCaseChecker {
       const Channel& c = s.channels[i];
       const std::vector<std::string> where = {"channels", Index(i)};
       const std::string key = fmt::format("channels[{}]", i);
-      if (!seen.insert(c.name).second) diag_->Add(at_.At(where, key + ".name", c.name, "is given twice"));
+      if (!seen.insert(c.name).second)
+        diag_->Add(at_.At(where, key + ".name", c.name, "is given twice"));
       const auto dim = Dimension::FromName(c.quantity);
       if (!dim) {
-        diag_->Add(at_.At({"channels", Index(i), "quantity"}, key + ".quantity", c.quantity, "unknown quantity",
+        diag_->Add(at_.At({"channels", Index(i), "quantity"},
+                          key + ".quantity",
+                          c.quantity,
+                          "unknown quantity",
                           "e.g. force, length, time, velocity, acceleration, moment, angle"));
         continue;
       }
       const UnitParse unit = ParseUnit(c.unit, *dim);
-      if (!unit.ok()) diag_->Add(at_.At({"channels", Index(i), "unit"}, key + ".unit", c.unit, unit.error));
-      const auto out = std::find_if(outputs.begin(), outputs.end(),
-                                    [&](const OutputChannel& o) { return o.name == c.name; });
+      if (!unit.ok())
+        diag_->Add(at_.At({"channels", Index(i), "unit"}, key + ".unit", c.unit, unit.error));
+      const auto out = std::find_if(
+          outputs.begin(), outputs.end(), [&](const OutputChannel& o) { return o.name == c.name; });
       if (out == outputs.end()) {
         std::vector<std::string> names;
         for (const auto& o : outputs) names.push_back(o.name);
         const std::string guess = DidYouMean(c.name, names);
-        diag_->Add(at_.At({"channels", Index(i), "name"}, key + ".name", c.name,
+        diag_->Add(at_.At({"channels", Index(i), "name"},
+                          key + ".name",
+                          c.name,
                           fmt::format("the model part '{}' has no such output", s.model.part),
                           guess.empty() ? fmt::format("outputs: {}", fmt::join(names, ", "))
                                         : fmt::format("did you mean '{}'?", guess)));
       } else if (!(out->dimension == *dim)) {
-        diag_->Add(at_.At({"channels", Index(i), "quantity"}, key + ".quantity", c.quantity,
+        diag_->Add(at_.At({"channels", Index(i), "quantity"},
+                          key + ".quantity",
+                          c.quantity,
                           fmt::format("the output '{}' is a {}", c.name, out->dimension.Name())));
       }
     }
@@ -160,8 +185,14 @@ class TestCaseChecker {
 
   LoadedCorridor LoadCorridor(const TestCase& s, size_t i) {
     const CorridorSpec& c = s.corridors[i];
-    LoadedCorridor out{.id = c.id, .kind = c.kind, .corridor = {}, .specimens = {}, .construction = {},
-                       .unavailable = {}, .provenance = {}, .data_file = {}};
+    LoadedCorridor out{.id = c.id,
+                       .kind = c.kind,
+                       .corridor = {},
+                       .specimens = {},
+                       .construction = {},
+                       .unavailable = {},
+                       .provenance = {},
+                       .data_file = {}};
     const std::vector<std::string> where = {"corridors", Index(i)};
     const std::string key = fmt::format("corridors[{}]", i);
     for (size_t j = 0; j < i; ++j) {
@@ -169,25 +200,38 @@ class TestCaseChecker {
     }
     const auto x_dim = AxisDimension(s, c.x);
     const auto y_dim = AxisDimension(s, c.y);
-    if (!x_dim) diag_->Add(at_.At({"corridors", Index(i), "x"}, key + ".x", c.x, "is neither 'time' nor a channel of the test"));
-    if (!y_dim || c.y == "time") diag_->Add(at_.At({"corridors", Index(i), "y"}, key + ".y", c.y, "is not a channel of the test"));
+    if (!x_dim)
+      diag_->Add(at_.At({"corridors", Index(i), "x"},
+                        key + ".x",
+                        c.x,
+                        "is neither 'time' nor a channel of the test"));
+    if (!y_dim || c.y == "time")
+      diag_->Add(
+          at_.At({"corridors", Index(i), "y"}, key + ".y", c.y, "is not a channel of the test"));
     if (!x_dim || !y_dim) return out;
     const bool time_axis = *x_dim == Dimension::Time();
     if (c.kind == "time_band" && !time_axis) {
-      diag_->Add(at_.At({"corridors", Index(i), "x"}, key + ".x", c.x, "a time_band needs x: time"));
+      diag_->Add(
+          at_.At({"corridors", Index(i), "x"}, key + ".x", c.x, "a time_band needs x: time"));
     }
     if (c.kind == "xy_band" && time_axis) {
-      diag_->Add(at_.At({"corridors", Index(i), "x"}, key + ".x", c.x, "an xy_band needs a channel on x; use time_band for time histories"));
+      diag_->Add(at_.At({"corridors", Index(i), "x"},
+                        key + ".x",
+                        c.x,
+                        "an xy_band needs a channel on x; use time_band for time histories"));
     }
     const bool band = c.kind == "time_band" || c.kind == "xy_band";
     if (band && (!c.lower || !c.upper)) {
-      diag_->Add(at_.At(where, key, "", fmt::format("a {} needs 'lower' and 'upper' curves", c.kind)));
+      diag_->Add(
+          at_.At(where, key, "", fmt::format("a {} needs 'lower' and 'upper' curves", c.kind)));
     }
     if (c.kind == "specimens" && (!c.specimens || c.specimens->empty())) {
       diag_->Add(at_.At(where, key, "", "a specimen set needs the 'specimens' curve names"));
     }
     if (c.construct && c.kind != "specimens") {
-      diag_->Add(at_.At({"corridors", Index(i), "construct"}, key + ".construct", "",
+      diag_->Add(at_.At({"corridors", Index(i), "construct"},
+                        key + ".construct",
+                        "",
                         "only a specimens corridor can be constructed into a band"));
     }
     if (c.kind == "peak") {
@@ -204,15 +248,19 @@ class TestCaseChecker {
     } else if (c.missing_data) {
       path_text = c.missing_data->expected_file;
     } else {
-      diag_->Add(at_.At(where, key, "", "needs a data 'file' (or 'missing_data' when the data is not public)"));
+      diag_->Add(at_.At(
+          where, key, "", "needs a data 'file' (or 'missing_data' when the data is not public)"));
       return out;
     }
     const auto path = ResolveDataPath(path_text);
     std::error_code ec;
     if (c.missing_data && !std::filesystem::exists(path, ec)) {
-      out.unavailable = fmt::format("no corridor data: supply {} ({}, {}) as {} with its .provenance.yaml",
-                                    c.missing_data->format, c.missing_data->paper, c.missing_data->figure,
-                                    path_text);
+      out.unavailable =
+          fmt::format("no corridor data: supply {} ({}, {}) as {} with its .provenance.yaml",
+                      c.missing_data->format,
+                      c.missing_data->paper,
+                      c.missing_data->figure,
+                      path_text);
       return out;
     }
     try {
@@ -223,7 +271,9 @@ class TestCaseChecker {
       if (c.construct) Construct(*c.construct, &out);
     } catch (const InputError& e) {
       for (const auto& d : e.diagnostics()) diag_->Add(d);
-      diag_->Add(at_.At({"corridors", Index(i), c.file ? "file" : "missing_data"}, key + ".file", path_text,
+      diag_->Add(at_.At({"corridors", Index(i), c.file ? "file" : "missing_data"},
+                        key + ".file",
+                        path_text,
                         "the corridor data cannot be used (see the messages above)"));
     }
     return out;
@@ -239,13 +289,17 @@ class TestCaseChecker {
     out->specimens = std::move(set);
   }
 
-  void LoadPeak(const CorridorSpec& c, Dimension y_dim, const std::vector<std::string>& where,
-                const std::string& key, LoadedCorridor* out) {
+  void LoadPeak(const CorridorSpec& c,
+                Dimension y_dim,
+                const std::vector<std::string>& where,
+                const std::string& key,
+                LoadedCorridor* out) {
     if (!c.peak) {
       diag_->Add(at_.At(where, key, "", "a peak corridor needs 'peak: {mean, sd, source}'"));
       return;
     }
-    auto parse = [&](const std::string& text, Dimension d, const char* name) -> std::optional<double> {
+    auto parse =
+        [&](const std::string& text, Dimension d, const char* name) -> std::optional<double> {
       const Quantity q = ParseQuantity(text, d);
       if (!q.ok()) {
         std::vector<std::string> p = where;
@@ -255,10 +309,12 @@ class TestCaseChecker {
       }
       return q.si;
     };
-    corridors::PeakTarget peak{.dimension = y_dim, .mean = 0, .sd = 0, .time_mean = {}, .time_sd = {}};
+    corridors::PeakTarget peak{
+        .dimension = y_dim, .mean = 0, .sd = 0, .time_mean = {}, .time_sd = {}};
     const auto mean = parse(c.peak->mean, y_dim, "mean");
     const auto sd = parse(c.peak->sd, y_dim, "sd");
-    if (c.peak->time_mean) peak.time_mean = parse(*c.peak->time_mean, Dimension::Time(), "time_mean");
+    if (c.peak->time_mean)
+      peak.time_mean = parse(*c.peak->time_mean, Dimension::Time(), "time_mean");
     if (c.peak->time_sd) peak.time_sd = parse(*c.peak->time_sd, Dimension::Time(), "time_sd");
     if (!mean || !sd) return;
     if (*sd < 0) {
@@ -267,21 +323,25 @@ class TestCaseChecker {
     }
     peak.mean = *mean;
     peak.sd = *sd;
-    out->corridor = corridors::Corridor{.id = c.id, .x_dimension = Dimension::Time(), .y_dimension = y_dim,
-                                        .shape = peak};
+    out->corridor = corridors::Corridor{
+        .id = c.id, .x_dimension = Dimension::Time(), .y_dimension = y_dim, .shape = peak};
   }
 
   void CheckRatings(const TestCase& s, const std::vector<LoadedCorridor>& loaded) {
     for (size_t i = 0; i < s.ratings.size(); ++i) {
       const RatingSpec& r = s.ratings[i];
-      const auto c = std::find_if(s.corridors.begin(), s.corridors.end(),
+      const auto c = std::find_if(s.corridors.begin(),
+                                  s.corridors.end(),
                                   [&](const CorridorSpec& k) { return k.id == r.corridor; });
       const std::string key = fmt::format("ratings[{}]", i);
       if (c == s.corridors.end()) {
         std::vector<std::string> ids;
         for (const auto& k : s.corridors) ids.push_back(k.id);
         const std::string guess = DidYouMean(r.corridor, ids);
-        diag_->Add(at_.At({"ratings", Index(i), "corridor"}, key + ".corridor", r.corridor, "no corridor with that id",
+        diag_->Add(at_.At({"ratings", Index(i), "corridor"},
+                          key + ".corridor",
+                          r.corridor,
+                          "no corridor with that id",
                           guess.empty() ? fmt::format("corridors: {}", fmt::join(ids, ", "))
                                         : fmt::format("did you mean '{}'?", guess)));
         continue;
@@ -293,7 +353,11 @@ class TestCaseChecker {
       Diagnostics rating_diag;
       CheckRating(r, kind, c->x == "time", "", &rating_diag);
       for (const auto& d : rating_diag.items()) {
-        diag_->Add(at_.At({"ratings", Index(i)}, key + (d.key.empty() ? "" : "." + d.key), d.value, d.rule, d.fix));
+        diag_->Add(at_.At({"ratings", Index(i)},
+                          key + (d.key.empty() ? "" : "." + d.key),
+                          d.value,
+                          d.rule,
+                          d.fix));
       }
     }
   }
@@ -306,8 +370,10 @@ class TestCaseChecker {
       for (size_t j = 0; j < spec.channels.size(); ++j) {
         const auto d = AxisDimension(s, spec.channels[j]);
         if (!d || spec.channels[j] == "time") {
-          diag_->Add(at_.At({"injury_criteria", Index(i), "channels"}, fmt::format("{}.channels[{}]", key, j),
-                            spec.channels[j], "is not a channel of the test"));
+          diag_->Add(at_.At({"injury_criteria", Index(i), "channels"},
+                            fmt::format("{}.channels[{}]", key, j),
+                            spec.channels[j],
+                            "is not a channel of the test"));
           return;
         }
         dims.push_back(*d);
@@ -315,7 +381,11 @@ class TestCaseChecker {
       Diagnostics criterion_diag;
       CheckInjuryCriterion(spec, dims, &criterion_diag);
       for (const auto& d : criterion_diag.items()) {
-        diag_->Add(at_.At({"injury_criteria", Index(i)}, key + (d.key.empty() ? "" : "." + d.key), d.value, d.rule, d.fix));
+        diag_->Add(at_.At({"injury_criteria", Index(i)},
+                          key + (d.key.empty() ? "" : "." + d.key),
+                          d.value,
+                          d.rule,
+                          d.fix));
       }
     }
   }
@@ -346,11 +416,13 @@ std::vector<std::filesystem::path> CatalogFiles(const std::filesystem::path& cat
   std::vector<std::filesystem::path> files;
   std::error_code ec;
   if (!std::filesystem::is_directory(catalog_dir, ec)) {
-    ThrowInputError({.file = catalog_dir.string(), .rule = "the catalog folder does not exist",
+    ThrowInputError({.file = catalog_dir.string(),
+                     .rule = "the catalog folder does not exist",
                      .fix = "pass --catalog DIR"});
   }
   for (const auto& e : std::filesystem::recursive_directory_iterator(catalog_dir)) {
-    if (e.is_regular_file() && (e.path().extension() == ".yaml" || e.path().extension() == ".yml")) {
+    if (e.is_regular_file() &&
+        (e.path().extension() == ".yaml" || e.path().extension() == ".yml")) {
       files.push_back(e.path());
     }
   }
@@ -364,7 +436,8 @@ Catalog LoadCatalog(const CatalogOptions& options) {
   const auto dir = ResolveDataPath(options.catalog_dir);
   const auto files = CatalogFiles(dir);
   if (files.empty()) {
-    ThrowInputError({.file = dir.string(), .rule = "the catalog folder holds no test case (*.yaml)"});
+    ThrowInputError(
+        {.file = dir.string(), .rule = "the catalog folder holds no test case (*.yaml)"});
   }
   std::map<std::string, std::string> ids;
   for (const auto& file : files) {
@@ -376,8 +449,9 @@ Catalog LoadCatalog(const CatalogOptions& options) {
     if (file_diag.empty()) {
       TestCaseChecker(root, file.string(), &catalog, options, &file_diag).Check(&t);
       if (const auto it = ids.find(t.spec.id); it != ids.end()) {
-        file_diag.Add(Locator(root, file.string()).At({"id"}, "id", t.spec.id,
-                                                      fmt::format("is also the id of {}", it->second)));
+        file_diag.Add(
+            Locator(root, file.string())
+                .At({"id"}, "id", t.spec.id, fmt::format("is also the id of {}", it->second)));
       }
       ids[t.spec.id] = file.string();
     }
@@ -385,7 +459,8 @@ Catalog LoadCatalog(const CatalogOptions& options) {
     catalog.tests.push_back(std::move(t));
   }
   diag.ThrowIfAny();
-  std::sort(catalog.tests.begin(), catalog.tests.end(),
+  std::sort(catalog.tests.begin(),
+            catalog.tests.end(),
             [](const LoadedTestCase& a, const LoadedTestCase& b) { return a.spec.id < b.spec.id; });
   return catalog;
 }

@@ -28,13 +28,13 @@ namespace biofid::validation {
 
 struct LoadedCorridor {
   std::string id;
-  std::string kind;                              // as rated: a constructed band's kind, else the spec's
-  std::optional<corridors::Corridor> corridor;  // absent: no data available
+  std::string kind;  // as rated: a constructed band's kind, else the spec's
+  std::optional<corridors::Corridor> corridor;      // absent: no data available
   std::optional<corridors::SpecimenSet> specimens;  // the specimens a band was constructed from
-  std::string construction;                      // how the band was built, empty if published
-  std::string unavailable;                       // why not, e.g. "no corridor data: supply ..."
+  std::string construction;                         // how the band was built, empty if published
+  std::string unavailable;                          // why not, e.g. "no corridor data: supply ..."
   std::optional<corridors::Provenance> provenance;
-  std::string data_file;                         // resolved path of the data file
+  std::string data_file;  // resolved path of the data file
 };
 
 struct LoadedTestCase {

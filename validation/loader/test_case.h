@@ -27,11 +27,11 @@ struct Citation {
 };
 
 struct Anthropometry {
-  std::string reference;  // what the responses represent, e.g. "AM50 (scaled)", "as tested"
+  std::string reference;          // what the responses represent, e.g. "AM50 (scaled)", "as tested"
   std::optional<double> mass;     // kg, mean of the subjects
   std::optional<double> stature;  // m
-  std::optional<std::string> age; // e.g. "54-85 y"
-  std::optional<std::string> sex; // e.g. "8 M, 7 F"
+  std::optional<std::string> age;  // e.g. "54-85 y"
+  std::optional<std::string> sex;  // e.g. "8 M, 7 F"
   template <class A>
   void Serialize(A* a);
 };
@@ -55,9 +55,9 @@ struct Impactor {
 // A pendulum or free-flight impactor striking a body region.
 struct HubImpactSetup {
   Impactor impactor;
-  double speed = 0;     // m/s
-  std::string location; // e.g. "mid-sternum, 4th intercostal space"
-  double duration = 0;  // s, simulated time
+  double speed = 0;      // m/s
+  std::string location;  // e.g. "mid-sternum, 4th intercostal space"
+  double duration = 0;   // s, simulated time
   template <class A>
   void Serialize(A* a);
 };
@@ -169,11 +169,11 @@ struct Interval {
 };
 
 struct Processing {
-  std::optional<int> cfc;                // SAE J211 channel frequency class: 60, 180, 600, 1000
-  std::optional<std::string> padding;    // CFC padding policy (validation/processing/cfc_filter.h)
-  std::optional<double> pad_duration;    // s
-  std::optional<double> sample_interval; // s, common grid for rating
-  std::optional<Interval> interval;      // evaluation interval (absent: the whole response)
+  std::optional<int> cfc;                 // SAE J211 channel frequency class: 60, 180, 600, 1000
+  std::optional<std::string> padding;     // CFC padding policy (validation/processing/cfc_filter.h)
+  std::optional<double> pad_duration;     // s
+  std::optional<double> sample_interval;  // s, common grid for rating
+  std::optional<Interval> interval;       // evaluation interval (absent: the whole response)
   template <class A>
   void Serialize(A* a);
 };
@@ -200,14 +200,14 @@ struct PeakSpec {
 
 struct CorridorSpec {
   std::string id;
-  std::string kind;  // "time_band", "xy_band", "specimens", "peak"
-  std::string x;     // a channel name, or "time"
-  std::string y;     // a channel name
-  std::optional<std::string> file;     // data file under corridors/data/
-  std::optional<std::string> lower;    // curve names in the file (bands)
+  std::string kind;                  // "time_band", "xy_band", "specimens", "peak"
+  std::string x;                     // a channel name, or "time"
+  std::string y;                     // a channel name
+  std::optional<std::string> file;   // data file under corridors/data/
+  std::optional<std::string> lower;  // curve names in the file (bands)
   std::optional<std::string> upper;
   std::optional<std::string> mean;
-  std::optional<std::vector<std::string>> specimens;  // curve names (specimen sets)
+  std::optional<std::vector<std::string>> specimens;        // curve names (specimen sets)
   std::optional<corridors::ConstructionOptions> construct;  // build a band from the specimens
   std::optional<PeakSpec> peak;
   std::optional<MissingData> missing_data;

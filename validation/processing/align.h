@@ -25,7 +25,9 @@ struct AlignedPair {
 
 AlignedPair AlignToReference(const Signal& reference, const Signal& candidate, ProcessingLog* log);
 
-AlignedPair AlignOnGrid(const Signal& reference, const Signal& candidate, double dt,
+AlignedPair AlignOnGrid(const Signal& reference,
+                        const Signal& candidate,
+                        double dt,
                         ProcessingLog* log);
 
 // True when both have the same number of samples at the same times (within 1e-9 of the

@@ -68,28 +68,38 @@ Signal ApplyCfc(const Signal& in, const CfcOptions& options, ProcessingLog* log)
   const double dt = RequireUniformStep(in, "signal to filter");
   const int cfc = options.cfc;
   if (cfc != 60 && cfc != 180 && cfc != 600 && cfc != 1000) {
-    ThrowInputError({.file = in.name, .key = "filter.cfc", .value = std::to_string(cfc),
+    ThrowInputError({.file = in.name,
+                     .key = "filter.cfc",
+                     .value = std::to_string(cfc),
                      .rule = "must be one of 60, 180, 600, 1000 (SAE J211/1)"});
   }
   const std::string& policy = options.padding;
   if (policy != "odd_reflect" && policy != "even_reflect" && policy != "constant" &&
       policy != "zero") {
-    ThrowInputError({.file = in.name, .key = "filter.padding", .value = policy,
+    ThrowInputError({.file = in.name,
+                     .key = "filter.padding",
+                     .value = policy,
                      .rule = "must be one of odd_reflect, even_reflect, constant, zero"});
   }
   const double f_design = kDesignFactor * cfc;
   if (!(f_design < 0.5 / dt)) {
     ThrowInputError(
-        {.file = in.name, .key = "filter.cfc", .value = std::to_string(cfc),
+        {.file = in.name,
+         .key = "filter.cfc",
+         .value = std::to_string(cfc),
          .rule = fmt::format("design frequency {} Hz is above the Nyquist frequency {} Hz of the "
                              "signal (sampled every {} s)",
-                             f_design, 0.5 / dt, dt),
+                             f_design,
+                             0.5 / dt,
+                             dt),
          .fix = "sample the signal faster or use a lower CFC"});
   }
   const double pad_duration = options.pad_duration.value_or(kDefaultPadPeriods / f_design);
   if (!(pad_duration >= 0.0) || !std::isfinite(pad_duration)) {
-    ThrowInputError({.file = in.name, .key = "filter.pad_duration",
-                     .value = fmt::format("{} s", pad_duration), .rule = "must be >= 0"});
+    ThrowInputError({.file = in.name,
+                     .key = "filter.pad_duration",
+                     .value = fmt::format("{} s", pad_duration),
+                     .rule = "must be >= 0"});
   }
   const size_t n = in.size();
   size_t pad = static_cast<size_t>(std::ceil(pad_duration / dt - 1e-9));
@@ -120,7 +130,8 @@ Signal ApplyCfc(const Signal& in, const CfcOptions& options, ProcessingLog* log)
 
   Signal out = in;
   std::copy(x.begin() + static_cast<std::ptrdiff_t>(pad),
-            x.begin() + static_cast<std::ptrdiff_t>(pad + n), out.value.begin());
+            x.begin() + static_cast<std::ptrdiff_t>(pad + n),
+            out.value.begin());
 
   AppendStep(log,
              {.name = "cfc_filter",
@@ -128,10 +139,14 @@ Signal ApplyCfc(const Signal& in, const CfcOptions& options, ProcessingLog* log)
                   "SAE J211/1 CFC {} (phaseless 4-pole Butterworth: 2-pole section forward and "
                   "backward, design frequency {} Hz) on '{}', {} padding of {} samples at each "
                   "end{}",
-                  cfc, f_design, in.name, policy, pad,
+                  cfc,
+                  f_design,
+                  in.name,
+                  policy,
+                  pad,
                   capped ? " (capped: reflections at n - 1, extensions at 10 n samples)" : ""),
-              .parameters = fmt::format("cfc={}\npadding={}\npad_samples={}\ndt={}\n", cfc,
-                                        policy, pad, dt)});
+              .parameters = fmt::format(
+                  "cfc={}\npadding={}\npad_samples={}\ndt={}\n", cfc, policy, pad, dt)});
   return out;
 }
 

@@ -7,8 +7,8 @@
 //
 //   wd = 2 pi CFC 2.0775,   wa = tan(wd T / 2)              T = sampling interval [s]
 //   a0 = wa^2 / (1 + sqrt2 wa + wa^2),   a1 = 2 a0,   a2 = a0
-//   b1 = -2 (wa^2 - 1) / (1 + sqrt2 wa + wa^2),   b2 = (-1 + sqrt2 wa - wa^2) / (1 + sqrt2 wa + wa^2)
-//   y[t] = a0 x[t] + a1 x[t-1] + a2 x[t-2] + b1 y[t-1] + b2 y[t-2]
+//   b1 = -2 (wa^2 - 1) / (1 + sqrt2 wa + wa^2),   b2 = (-1 + sqrt2 wa - wa^2) / (1 + sqrt2 wa +
+//   wa^2) y[t] = a0 x[t] + a1 x[t-1] + a2 x[t-2] + b1 y[t-1] + b2 y[t-2]
 //
 // The gain of the forward-backward pair is G(f) = 1 / (1 + (tan(pi f T) / wa)^4): exactly 1/2
 // (-6.02 dB) at the design frequency 2.0775 CFC, about -3 dB at 1.667 CFC (J211's F_N) and
@@ -49,14 +49,20 @@ struct CfcOptions {
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("cfc", &cfc, {.doc = "SAE J211 channel frequency class: 60, 180, 600 or 1000",
-                           .optional = true});
-    a->Visit("padding", &padding,
-             {.doc = "how the signal is extended before filtering", .optional = true,
+    a->Visit("cfc",
+             &cfc,
+             {.doc = "SAE J211 channel frequency class: 60, 180, 600 or 1000", .optional = true});
+    a->Visit("padding",
+             &padding,
+             {.doc = "how the signal is extended before filtering",
+              .optional = true,
               .one_of = {"odd_reflect", "even_reflect", "constant", "zero"}});
-    a->Visit("pad_duration", &pad_duration,
+    a->Visit("pad_duration",
+             &pad_duration,
              {.doc = "length of the padding at each end (default 10 periods of 2.0775 CFC)",
-              .optional = true, .unit = Dimension::Time(), .ge = 0.0});
+              .optional = true,
+              .unit = Dimension::Time(),
+              .ge = 0.0});
   }
 };
 

@@ -35,18 +35,30 @@ struct AutoIntervalOptions {
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("a_thres", &a_thres,
+    a->Visit("a_thres",
+             &a_thres,
              {.doc = "start: first time |reference| reaches this fraction of its maximum",
-              .optional = true, .gt = 0.0, .lt = 1.0});
-    a->Visit("b_thres", &b_thres,
+              .optional = true,
+              .gt = 0.0,
+              .lt = 1.0});
+    a->Visit("b_thres",
+             &b_thres,
              {.doc = "end: last time |reference| reaches this fraction of its maximum",
-              .optional = true, .gt = 0.0, .lt = 1.0});
-    a->Visit("a_eval", &a_eval,
-             {.doc = "widening of the start, as a fraction of the interval", .optional = true,
-              .ge = 0.0, .le = 1.0});
-    a->Visit("b_delta_end", &b_delta_end,
-             {.doc = "widening of the end, as a fraction of the interval", .optional = true,
-              .ge = 0.0, .le = 1.0});
+              .optional = true,
+              .gt = 0.0,
+              .lt = 1.0});
+    a->Visit("a_eval",
+             &a_eval,
+             {.doc = "widening of the start, as a fraction of the interval",
+              .optional = true,
+              .ge = 0.0,
+              .le = 1.0});
+    a->Visit("b_delta_end",
+             &b_delta_end,
+             {.doc = "widening of the end, as a fraction of the interval",
+              .optional = true,
+              .ge = 0.0,
+              .le = 1.0});
   }
 };
 
@@ -56,7 +68,8 @@ Signal CutInterval(const Signal& s, const EvaluationInterval& iv, ProcessingLog*
 
 // The CORA-style automatic interval of a reference signal (InputError for a reference that is
 // zero everywhere: it has no response to find).
-EvaluationInterval FindAutomaticInterval(const Signal& reference, const AutoIntervalOptions& options,
-                               ProcessingLog* log);
+EvaluationInterval FindAutomaticInterval(const Signal& reference,
+                                         const AutoIntervalOptions& options,
+                                         ProcessingLog* log);
 
 }  // namespace biofid::validation

@@ -19,9 +19,10 @@
 namespace biofid::validation {
 
 struct ProcessingStep {
-  std::string name;         // "cfc_filter", "resample", "interval", "align"
-  std::string description;  // one human sentence, e.g. "SAE J211/1 CFC 600 (...), odd reflection ..."
-  std::string parameters;   // canonical "key=value" lines
+  std::string name;  // "cfc_filter", "resample", "interval", "align"
+  std::string
+      description;  // one human sentence, e.g. "SAE J211/1 CFC 600 (...), odd reflection ..."
+  std::string parameters;  // canonical "key=value" lines
 };
 
 using ProcessingLog = std::vector<ProcessingStep>;

@@ -36,43 +36,65 @@ Signal ResampleOnto(const Signal& in, const std::vector<double>& times, Processi
     if (!std::isfinite(times[k]) || times[k] < t0 - tol || times[k] > t1 + tol ||
         (k > 0 && !(times[k] > times[k - 1]))) {
       ThrowInputError(
-          {.file = in.name, .key = "resample", .value = fmt::format("{} s", times[k]),
+          {.file = in.name,
+           .key = "resample",
+           .value = fmt::format("{} s", times[k]),
            .rule = fmt::format("grid time {} must be increasing and inside the signal's span "
                                "[{} s, {} s]: biofid does not extrapolate",
-                               k, t0, t1),
+                               k,
+                               t0,
+                               t1),
            .fix = "cut the evaluation interval to the span both signals cover"});
     }
   }
-  Signal out{.name = in.name, .dimension = in.dimension, .time = times,
+  Signal out{.name = in.name,
+             .dimension = in.dimension,
+             .time = times,
              .value = InterpolateLinear(in.time, in.value, times)};
-  AppendStep(log, {.name = "resample",
-                   .description = fmt::format(
-                       "linear interpolation of '{}' onto {} given times from {} s to {} s",
-                       in.name, times.size(), times.front(), times.back()),
-                   .parameters = fmt::format("method=linear\nsamples={}\nt_start={}\nt_end={}\n",
-                                             times.size(), times.front(), times.back())});
+  AppendStep(log,
+             {.name = "resample",
+              .description =
+                  fmt::format("linear interpolation of '{}' onto {} given times from {} s to {} s",
+                              in.name,
+                              times.size(),
+                              times.front(),
+                              times.back()),
+              .parameters = fmt::format("method=linear\nsamples={}\nt_start={}\nt_end={}\n",
+                                        times.size(),
+                                        times.front(),
+                                        times.back())});
   return out;
 }
 
 Signal Resample(const Signal& in, const ResampleOptions& options, ProcessingLog* log) {
   RequireValidSignal(in, "signal to resample", 2);
   if (!(options.dt > 0.0) || !std::isfinite(options.dt)) {
-    ThrowInputError({.file = in.name, .key = "resample.dt",
-                     .value = fmt::format("{} s", options.dt), .rule = "must be > 0"});
+    ThrowInputError({.file = in.name,
+                     .key = "resample.dt",
+                     .value = fmt::format("{} s", options.dt),
+                     .rule = "must be > 0"});
   }
   const double dt = options.dt;
   const double t_start = options.t_start.value_or(in.time.front());
   const double t_end = options.t_end.value_or(in.time.back());
   if (!(t_end >= t_start)) {
-    ThrowInputError({.file = in.name, .key = "resample.t_end", .value = fmt::format("{} s", t_end),
+    ThrowInputError({.file = in.name,
+                     .key = "resample.t_end",
+                     .value = fmt::format("{} s", t_end),
                      .rule = fmt::format("must be >= t_start = {} s", t_start)});
   }
   const double count = std::floor((t_end - t_start) / dt + kEndTol) + 1;
   if (count > kMaxSamples) {
-    ThrowInputError({.file = in.name, .key = "resample.dt", .value = fmt::format("{} s", dt),
-                     .rule = fmt::format("would make {:.3g} samples over [{} s, {} s]; at most {:.0e}",
-                                         count, t_start, t_end, kMaxSamples),
-                     .fix = "use a coarser grid or a shorter interval"});
+    ThrowInputError(
+        {.file = in.name,
+         .key = "resample.dt",
+         .value = fmt::format("{} s", dt),
+         .rule = fmt::format("would make {:.3g} samples over [{} s, {} s]; at most {:.0e}",
+                             count,
+                             t_start,
+                             t_end,
+                             kMaxSamples),
+         .fix = "use a coarser grid or a shorter interval"});
   }
   const auto n = static_cast<size_t>(count);
   std::vector<double> times(n);
@@ -86,12 +108,17 @@ Signal Resample(const Signal& in, const ResampleOptions& options, ProcessingLog*
     times.front() = in.time.front();
   }
   Signal out = ResampleOnto(in, times, nullptr);
-  AppendStep(log, {.name = "resample",
-                   .description = fmt::format("linear interpolation of '{}' onto a uniform grid "
-                                              "of {} s from {} s to {} s ({} samples)",
-                                              in.name, dt, t_start, times.back(), n),
-                   .parameters = fmt::format("method=linear\ndt={}\nt_start={}\nt_end={}\n", dt,
-                                             t_start, times.back())});
+  AppendStep(log,
+             {.name = "resample",
+              .description = fmt::format("linear interpolation of '{}' onto a uniform grid "
+                                         "of {} s from {} s to {} s ({} samples)",
+                                         in.name,
+                                         dt,
+                                         t_start,
+                                         times.back(),
+                                         n),
+              .parameters = fmt::format(
+                  "method=linear\ndt={}\nt_start={}\nt_end={}\n", dt, t_start, times.back())});
   return out;
 }
 

@@ -22,14 +22,15 @@
 namespace biofid::validation {
 
 struct ResampleOptions {
-  double dt = 1e-4;                  // s, > 0
-  std::optional<double> t_start;     // s; default first sample
-  std::optional<double> t_end;       // s; default last sample
+  double dt = 1e-4;               // s, > 0
+  std::optional<double> t_start;  // s; default first sample
+  std::optional<double> t_end;    // s; default last sample
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("dt", &dt, {.doc = "sampling interval of the new grid", .unit = Dimension::Time(),
-                         .gt = 0.0});
+    a->Visit("dt",
+             &dt,
+             {.doc = "sampling interval of the new grid", .unit = Dimension::Time(), .gt = 0.0});
     a->Visit("t_start", &t_start, {.doc = "first grid time", .unit = Dimension::Time()});
     a->Visit("t_end", &t_end, {.doc = "last grid time (at most)", .unit = Dimension::Time()});
   }

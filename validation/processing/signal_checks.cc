@@ -11,7 +11,9 @@ namespace biofid::validation {
 void RequireValidSignal(const Signal& s, const std::string& role, size_t min_samples) {
   const std::string why = CheckSignal(s, min_samples);
   if (why.empty()) return;
-  ThrowInputError({.file = s.name, .key = role, .rule = why,
+  ThrowInputError({.file = s.name,
+                   .key = role,
+                   .rule = why,
                    .fix = s.size() < min_samples ? "give a longer signal" : ""});
 }
 
@@ -21,7 +23,8 @@ double RequireUniformStep(const Signal& s, const std::string& role) {
   for (size_t i = 1; i < n; ++i) {
     const double step = s.time[i] - s.time[i - 1];
     if (std::abs(step - dt) > kUniformStepTol * dt) {
-      ThrowInputError({.file = s.name, .key = role,
+      ThrowInputError({.file = s.name,
+                       .key = role,
                        .value = fmt::format("{} s at sample {}", step, i),
                        .rule = fmt::format("must be uniformly sampled (mean interval {} s)", dt),
                        .fix = "resample it first (processing: resample)"});
@@ -32,10 +35,16 @@ double RequireUniformStep(const Signal& s, const std::string& role) {
 
 void RequireSameDimension(const Signal& a, const Signal& b) {
   if (a.dimension == b.dimension) return;
-  ThrowInputError({.file = b.name, .key = "dimension", .value = b.dimension.Name(),
+  ThrowInputError({.file = b.name,
+                   .key = "dimension",
+                   .value = b.dimension.Name(),
                    .rule = fmt::format("mismatched units: '{}' is a {} ({}) but '{}' is a {} ({})",
-                                       a.name, a.dimension.Name(), a.dimension.SiUnit(), b.name,
-                                       b.dimension.Name(), b.dimension.SiUnit())});
+                                       a.name,
+                                       a.dimension.Name(),
+                                       a.dimension.SiUnit(),
+                                       b.name,
+                                       b.dimension.Name(),
+                                       b.dimension.SiUnit())});
 }
 
 }  // namespace biofid::validation

@@ -23,26 +23,30 @@ double IntPow(double x, int k) {
 
 RatingResult RateIso18571Band(const SampledBand& band, const Iso18571Options& options) {
   CheckIso18571Options(options);
-  const Signal grid{.name = "response on the corridor's span", .time = band.time,
-                    .value = band.response};
+  const Signal grid{
+      .name = "response on the corridor's span", .time = band.time, .value = band.response};
   const double dt = RequireUniformStep(grid, "response");
   const InnerCorridor inner{band.lower, band.upper};
   Iso18571Scores s = ScoreIso18571(band.mean, band.response, options, &inner);
   s.warnings.insert(s.warnings.begin(), band.warnings.begin(), band.warnings.end());
   return MakeIso18571Result(
-      s, options, dt,
-      band.reference_text +
-          "inner_corridor=band\nouter_corridor=band+-(b_0-a_0)*max|reference|\n",
+      s,
+      options,
+      dt,
+      band.reference_text + "inner_corridor=band\nouter_corridor=band+-(b_0-a_0)*max|reference|\n",
       "against the " + band.description + ": ");
 }
 
-RatingResult RateIso18571Xy(const Curve& response, const corridors::XyBand& band,
-                            const Iso18571Options& o, const XyArcOptions& arc) {
+RatingResult RateIso18571Xy(const Curve& response,
+                            const corridors::XyBand& band,
+                            const Iso18571Options& o,
+                            const XyArcOptions& arc) {
   CheckIso18571Options(o);
   const std::string why = CheckCurve(response, 2);
   if (!why.empty()) ThrowInputError({.file = response.name, .key = "response", .rule = why});
   if (arc.arc_samples < 9) {
-    ThrowInputError({.key = "iso18571.arc_samples", .value = std::to_string(arc.arc_samples),
+    ThrowInputError({.key = "iso18571.arc_samples",
+                     .value = std::to_string(arc.arc_samples),
                      .rule = "must be >= 9"});
   }
   const XyScale scale = ScaleOf(band);
@@ -51,10 +55,11 @@ RatingResult RateIso18571Xy(const Curve& response, const corridors::XyBand& band
   r.method = "iso18571";
   r.parameters = "method=iso18571\nedition=ISO/TS 18571:2024 reference code\n" +
                  CanonicalOptions(o) + CanonicalOptions(arc) +
-                 fmt::format("reference=xy_band\nreference_curve={}\nparametrisation="
-                             "normalised_arc_length\nnormalisation=corridor_extent\n"
-                             "phase=none\nR=(w_z*Z+w_m*EM+w_s*ES)/(w_z+w_m+w_s)\n",
-                             band.mean ? "mean" : "midline");
+                 fmt::format(
+                     "reference=xy_band\nreference_curve={}\nparametrisation="
+                     "normalised_arc_length\nnormalisation=corridor_extent\n"
+                     "phase=none\nR=(w_z*Z+w_m*EM+w_s*ES)/(w_z+w_m+w_s)\n",
+                     band.mean ? "mean" : "midline");
   SealParameters(&r);
   const auto [first, last] = RatedPart(response, band);
   if (first > last) {
@@ -100,11 +105,17 @@ RatingResult RateIso18571Xy(const Curve& response, const corridors::XyBand& band
   const Iso18571Scores sy = ScoreIso18571(ry, cy, o, nullptr, false);
   const double em = 0.5 * (sx.EM + sy.EM), es = 0.5 * (sx.ES + sy.ES);
   const double weights = o.w_z + o.w_m + o.w_s;
-  const double rr = weights > 0 ? std::clamp((o.w_z * z + o.w_m * em + o.w_s * es) / weights, 0.0, 1.0)
-                                : 0.0;
+  const double rr =
+      weights > 0 ? std::clamp((o.w_z * z + o.w_m * em + o.w_s * es) / weights, 0.0, 1.0) : 0.0;
   r.score = rr;
-  r.subscores = {{"Z", z},         {"EM", em},       {"ES", es},       {"R", rr},
-                 {"EM_x", sx.EM},  {"EM_y", sy.EM},  {"ES_x", sx.ES},  {"ES_y", sy.ES},
+  r.subscores = {{"Z", z},
+                 {"EM", em},
+                 {"ES", es},
+                 {"R", rr},
+                 {"EM_x", sx.EM},
+                 {"EM_y", sy.EM},
+                 {"ES_x", sx.ES},
+                 {"ES_y", sy.ES},
                  {"arc_samples", static_cast<double>(n)}};
   for (const auto* s : {&sx, &sy}) {
     for (const std::string& w : s->warnings) r.warnings.push_back(w);
@@ -113,7 +124,14 @@ RatingResult RateIso18571Xy(const Curve& response, const corridors::XyBand& band
       "ISO/TS 18571 along normalised arc length against the x-y band ({} as reference): R = "
       "{:.3f} ({}), Z {:.3f}, EM {:.3f}, ES {:.3f} (no phase along arc length); response points "
       "{}..{} rated",
-      band.mean ? "its mean" : "its midline", rr, GradeOf(rr), z, em, es, first, last);
+      band.mean ? "its mean" : "its midline",
+      rr,
+      GradeOf(rr),
+      z,
+      em,
+      es,
+      first,
+      last);
   return r;
 }
 

@@ -38,13 +38,18 @@ struct XyArcOptions {
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("arc_samples", &arc_samples,
-             {.doc = "x-y ratings: points along the normalised arc length", .optional = true,
-              .ge = 9.0, .le = 1000000.0});
+    a->Visit("arc_samples",
+             &arc_samples,
+             {.doc = "x-y ratings: points along the normalised arc length",
+              .optional = true,
+              .ge = 9.0,
+              .le = 1000000.0});
   }
 };
 
-RatingResult RateIso18571Xy(const Curve& response, const corridors::XyBand& band,
-                            const Iso18571Options& options, const XyArcOptions& arc);
+RatingResult RateIso18571Xy(const Curve& response,
+                            const corridors::XyBand& band,
+                            const Iso18571Options& options,
+                            const XyArcOptions& arc);
 
 }  // namespace biofid::validation

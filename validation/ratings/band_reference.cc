@@ -13,10 +13,15 @@ namespace biofid::validation {
 namespace {
 
 // Span and samples of the response inside [t0, t1], with a warning when it covers less.
-void PickSamples(const Signal& response, double t0, double t1, const std::string& what,
-                 size_t min_samples, SampledBand* b) {
+void PickSamples(const Signal& response,
+                 double t0,
+                 double t1,
+                 const std::string& what,
+                 size_t min_samples,
+                 SampledBand* b) {
   double h = HUGE_VAL;
-  for (size_t i = 1; i < response.size(); ++i) h = std::min(h, response.time[i] - response.time[i - 1]);
+  for (size_t i = 1; i < response.size(); ++i)
+    h = std::min(h, response.time[i] - response.time[i - 1]);
   const double tol = 1e-9 * h;
   for (size_t i = 0; i < response.size(); ++i) {
     if (response.time[i] >= t0 - tol && response.time[i] <= t1 + tol) {
@@ -26,18 +31,27 @@ void PickSamples(const Signal& response, double t0, double t1, const std::string
   }
   if (b->size() < min_samples) {
     ThrowInputError(
-        {.file = response.name, .key = "time",
+        {.file = response.name,
+         .key = "time",
          .value = fmt::format("[{} s, {} s]", response.time.front(), response.time.back()),
          .rule = fmt::format("has {} samples inside the {}'s span [{} s, {} s]; the rating needs "
                              "at least {}",
-                             b->size(), what, t0, t1, min_samples),
+                             b->size(),
+                             what,
+                             t0,
+                             t1,
+                             min_samples),
          .fix = "simulate the whole corridor duration or sample the response finer"});
   }
   if (b->time.front() > t0 + h || b->time.back() < t1 - h) {
     b->warnings.push_back(fmt::format(
         "the response covers only [{} s, {} s] of the {}'s span [{} s, {} s]: the rest is not "
         "rated",
-        b->time.front(), b->time.back(), what, t0, t1));
+        b->time.front(),
+        b->time.back(),
+        what,
+        t0,
+        t1));
   }
 }
 
@@ -54,17 +68,24 @@ void RequireCurve(const Curve& c, const std::string& role) {
 
 }  // namespace
 
-void RequireCorridorDimension(const corridors::Corridor& corridor, const Dimension& y,
+void RequireCorridorDimension(const corridors::Corridor& corridor,
+                              const Dimension& y,
                               const std::string& response_name) {
   if (corridor.y_dimension == y) return;
-  ThrowInputError({.file = response_name, .key = "dimension", .value = y.Name(),
+  ThrowInputError({.file = response_name,
+                   .key = "dimension",
+                   .value = y.Name(),
                    .rule = fmt::format("mismatched units: the response is a {} ({}) but "
                                        "corridor '{}' is a {} ({})",
-                                       y.Name(), y.SiUnit(), corridor.id,
-                                       corridor.y_dimension.Name(), corridor.y_dimension.SiUnit())});
+                                       y.Name(),
+                                       y.SiUnit(),
+                                       corridor.id,
+                                       corridor.y_dimension.Name(),
+                                       corridor.y_dimension.SiUnit())});
 }
 
-SampledBand SampleTimeBand(const corridors::TimeBand& band, const Signal& response,
+SampledBand SampleTimeBand(const corridors::TimeBand& band,
+                           const Signal& response,
                            size_t min_samples) {
   RequireValidSignal(response, "response", 2);
   RequireCurve(band.lower, "corridor lower boundary");
@@ -77,7 +98,8 @@ SampledBand SampleTimeBand(const corridors::TimeBand& band, const Signal& respon
     t1 = std::min(t1, band.mean->x.back());
   }
   if (!(t1 > t0)) {
-    ThrowInputError({.file = band.lower.name, .key = "corridor",
+    ThrowInputError({.file = band.lower.name,
+                     .key = "corridor",
                      .rule = "the lower, upper (and mean) curves share no time span"});
   }
   SampledBand b;
@@ -103,29 +125,37 @@ SampledBand SampleTimeBand(const corridors::TimeBand& band, const Signal& respon
     b.warnings.push_back(fmt::format(
         "the corridor's lower boundary lies above the upper one at {} of {} samples; they were "
         "swapped there",
-        crossed, b.size()));
+        crossed,
+        b.size()));
   }
   b.reference_text = fmt::format("reference=time_band\nreference_curve={}\nband_sd=half_width\n",
                                  band.mean ? "mean" : "midline");
   b.description = fmt::format("time band ({} as reference), {} samples in [{} s, {} s]",
-                              band.mean ? "its mean" : "its midline", b.size(), b.time.front(),
+                              band.mean ? "its mean" : "its midline",
+                              b.size(),
+                              b.time.front(),
                               b.time.back());
   return b;
 }
 
-SampledBand SampleSpecimens(const corridors::SpecimenSet& set, const Signal& response,
-                            double sd_factor, size_t min_samples) {
+SampledBand SampleSpecimens(const corridors::SpecimenSet& set,
+                            const Signal& response,
+                            double sd_factor,
+                            size_t min_samples) {
   RequireValidSignal(response, "response", 2);
   if (!set.time_history) {
-    ThrowInputError({.file = response.name, .key = "corridor",
+    ThrowInputError({.file = response.name,
+                     .key = "corridor",
                      .rule = "this rating needs specimen time histories, but the specimen set is "
                              "an x-y cross-plot",
                      .fix = "build an x-y band from the specimens (corridors/) and rate that"});
   }
   if (set.curves.size() < 2) {
-    ThrowInputError({.file = response.name, .key = "corridor.specimens",
-                     .value = std::to_string(set.curves.size()),
-                     .rule = "at least 2 specimens are needed for a mean and a standard deviation"});
+    ThrowInputError(
+        {.file = response.name,
+         .key = "corridor.specimens",
+         .value = std::to_string(set.curves.size()),
+         .rule = "at least 2 specimens are needed for a mean and a standard deviation"});
   }
   double t0 = -HUGE_VAL, t1 = HUGE_VAL;
   for (const Curve& c : set.curves) {
@@ -134,7 +164,8 @@ SampledBand SampleSpecimens(const corridors::SpecimenSet& set, const Signal& res
     t1 = std::min(t1, c.x.back());
   }
   if (!(t1 > t0)) {
-    ThrowInputError({.file = set.curves.front().name, .key = "corridor.specimens",
+    ThrowInputError({.file = set.curves.front().name,
+                     .key = "corridor.specimens",
                      .rule = "the specimen curves share no time span"});
   }
   SampledBand b;
@@ -162,9 +193,15 @@ SampledBand SampleSpecimens(const corridors::SpecimenSet& set, const Signal& res
   }
   b.reference_text = fmt::format(
       "reference=specimens\nspecimens={}\nreference_curve=mean\nband=mean+-{}sd\nsd=sample(n-1)\n",
-      set.curves.size(), sd_factor);
-  b.description = fmt::format("mean of {} specimens (band mean +- {} SD), {} samples in [{} s, {} s]",
-                              set.curves.size(), sd_factor, n, b.time.front(), b.time.back());
+      set.curves.size(),
+      sd_factor);
+  b.description =
+      fmt::format("mean of {} specimens (band mean +- {} SD), {} samples in [{} s, {} s]",
+                  set.curves.size(),
+                  sd_factor,
+                  n,
+                  b.time.front(),
+                  b.time.back());
   return b;
 }
 

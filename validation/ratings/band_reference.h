@@ -30,22 +30,26 @@ struct SampledBand {
   std::vector<double> mean;      // reference curve
   std::vector<double> lower;
   std::vector<double> upper;
-  std::vector<double> sd;        // half-width (bands) or specimen SD
-  std::string reference_text;    // canonical "key=value" lines: how the reference was formed
-  std::string description;       // one sentence for the summary
+  std::vector<double> sd;      // half-width (bands) or specimen SD
+  std::string reference_text;  // canonical "key=value" lines: how the reference was formed
+  std::string description;     // one sentence for the summary
   std::vector<std::string> warnings;
 
   size_t size() const { return time.size(); }
 };
 
 // `min_samples`: the rating's minimum; fewer rated samples throw InputError.
-SampledBand SampleTimeBand(const corridors::TimeBand& band, const Signal& response,
+SampledBand SampleTimeBand(const corridors::TimeBand& band,
+                           const Signal& response,
                            size_t min_samples);
-SampledBand SampleSpecimens(const corridors::SpecimenSet& set, const Signal& response,
-                            double sd_factor, size_t min_samples);
+SampledBand SampleSpecimens(const corridors::SpecimenSet& set,
+                            const Signal& response,
+                            double sd_factor,
+                            size_t min_samples);
 
 // Checks that the corridor's y dimension is the response's (InputError "mismatched units").
-void RequireCorridorDimension(const corridors::Corridor& corridor, const Dimension& y,
+void RequireCorridorDimension(const corridors::Corridor& corridor,
+                              const Dimension& y,
                               const std::string& response_name);
 
 }  // namespace biofid::validation

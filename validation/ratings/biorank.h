@@ -32,7 +32,8 @@ struct BioRankOptions {
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("rank_excellent", &rank_excellent,
+    a->Visit("rank_excellent",
+             &rank_excellent,
              {.doc = "B mapped to the score 0.94", .optional = true, .gt = 0.0});
     a->Visit("rank_good", &rank_good, {.doc = "B mapped to 0.80", .optional = true, .gt = 0.0});
     a->Visit("rank_fair", &rank_fair, {.doc = "B mapped to 0.58", .optional = true, .gt = 0.0});

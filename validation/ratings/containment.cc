@@ -62,7 +62,9 @@ RatingResult RateXyContainment(const Curve& response, const corridors::XyBand& b
   r.subscores = {{"inside_fraction", r.score}};
   r.summary = fmt::format(
       "{:.1f} % of the response (by normalised arc length, points {}..{}) inside the x-y band",
-      100 * r.score, first, last);
+      100 * r.score,
+      first,
+      last);
   return r;
 }
 

@@ -19,11 +19,13 @@ constexpr size_t kMinSamples = 3;
 void CheckCoraOptions(const CoraOptions& o) {
   Diagnostics diag;
   if (!(o.a_0 < o.b_0)) {
-    diag.Add({.key = "cora.a_0", .value = fmt::format("{}", o.a_0),
+    diag.Add({.key = "cora.a_0",
+              .value = fmt::format("{}", o.a_0),
               .rule = fmt::format("must be smaller than b_0 = {}", o.b_0)});
   }
   if (!(o.d_min < o.d_max)) {
-    diag.Add({.key = "cora.d_min", .value = fmt::format("{}", o.d_min),
+    diag.Add({.key = "cora.d_min",
+              .value = fmt::format("{}", o.d_min),
               .rule = fmt::format("must be smaller than d_max = {}", o.d_max)});
   }
   if (!(o.g_1 + o.g_2 > 0) || !(o.g_v + o.g_g + o.g_p > 0)) {
@@ -34,8 +36,10 @@ void CheckCoraOptions(const CoraOptions& o) {
 
 }  // namespace
 
-CoraScores ScoreCora(const std::vector<double>& t, const std::vector<double>& c,
-                     const std::vector<double>& sigma, const CoraOptions& o) {
+CoraScores ScoreCora(const std::vector<double>& t,
+                     const std::vector<double>& c,
+                     const std::vector<double>& sigma,
+                     const CoraOptions& o) {
   const size_t n = t.size();
   CoraScores s;
   for (double v : t) s.y_norm = std::max(s.y_norm, std::abs(v));
@@ -82,7 +86,8 @@ CoraScores ScoreCora(const std::vector<double>& t, const std::vector<double>& c,
       const double et = pt[t0 + length] - pt[t0];
       const double ec = pc[c0 + length] - pc[c0];
       if (!(et > 0) || !(ec > 0)) continue;
-      const double k = kernels::StridedDot(t.data() + t0, c.data() + c0, length) / std::sqrt(et * ec);
+      const double k =
+          kernels::StridedDot(t.data() + t0, c.data() + c0, length) / std::sqrt(et * ec);
       if (!found || k > best) {
         found = true;
         best = std::clamp(k, -1.0, 1.0);
@@ -117,33 +122,49 @@ CoraScores ScoreCora(const std::vector<double>& t, const std::vector<double>& c,
 
 namespace {
 
-RatingResult MakeResult(const CoraScores& s, const CoraOptions& o, double dt,
-                        const std::string& reference_text, const std::string& what,
+RatingResult MakeResult(const CoraScores& s,
+                        const CoraOptions& o,
+                        double dt,
+                        const std::string& reference_text,
+                        const std::string& what,
                         size_t samples) {
   RatingResult r;
   r.method = "cora";
   r.score = s.cora;
-  r.subscores = {{"Z", s.Z},           {"EP", s.EP},
-                 {"EG", s.EG},         {"EV", s.EV},
-                 {"CC", s.CC},         {"CORA", s.cora},
+  r.subscores = {{"Z", s.Z},
+                 {"EP", s.EP},
+                 {"EG", s.EG},
+                 {"EV", s.EV},
+                 {"CC", s.CC},
+                 {"CORA", s.cora},
                  {"shift_samples", static_cast<double>(s.shift)},
                  {"shift_s", static_cast<double>(s.shift) * dt},
                  {"correlation", s.correlation},
                  {"samples", static_cast<double>(samples)}};
-  r.parameters = "method=cora\nversion=CORA 3.6 parameter set\n" + CanonicalOptions(o) +
-                 reference_text;
+  r.parameters =
+      "method=cora\nversion=CORA 3.6 parameter set\n" + CanonicalOptions(o) + reference_text;
   SealParameters(&r);
   r.warnings = s.warnings;
   r.summary = fmt::format(
       "CORA {:.3f} ({}) against {}: corridor {:.3f}; cross-correlation {:.3f} (phase {:.3f} at "
       "shift {} samples, size {:.3f}, progression {:.3f}) over {} samples",
-      s.cora, GradeOf(s.cora), what, s.Z, s.CC, s.EP, s.shift, s.EG, s.EV, samples);
+      s.cora,
+      GradeOf(s.cora),
+      what,
+      s.Z,
+      s.CC,
+      s.EP,
+      s.shift,
+      s.EG,
+      s.EV,
+      samples);
   return r;
 }
 
 // The automatic interval as an index range of the samples.
 std::pair<size_t, size_t> AutomaticRange(const std::vector<double>& time,
-                                         const std::vector<double>& t, const CoraOptions& o,
+                                         const std::vector<double>& t,
+                                         const CoraOptions& o,
                                          std::string* text) {
   const Signal ref{.name = "reference", .time = time, .value = t};
   const EvaluationInterval iv = FindAutomaticInterval(ref, o.automatic, nullptr);
@@ -165,7 +186,9 @@ RatingResult RateCora(const Signal& reference, const Signal& candidate, const Co
   std::string what = "the reference signal";
   if (!SameTimeGrid(reference, candidate)) {
     if (o.alignment == "none") {
-      ThrowInputError({.file = candidate.name, .key = "cora.alignment", .value = "none",
+      ThrowInputError({.file = candidate.name,
+                       .key = "cora.alignment",
+                       .value = "none",
                        .rule = "the time grids of reference and candidate differ",
                        .fix = "resample both onto one grid or use alignment: reference_grid"});
     }
@@ -177,28 +200,33 @@ RatingResult RateCora(const Signal& reference, const Signal& candidate, const Co
   std::vector<double> t = p.reference.value, c = p.candidate.value;
   if (o.interval == "automatic") {
     const auto [a, b] = AutomaticRange(p.reference.time, t, o, &text);
-    t.assign(p.reference.value.begin() + static_cast<long>(a), p.reference.value.begin() + static_cast<long>(b) + 1);
-    c.assign(p.candidate.value.begin() + static_cast<long>(a), p.candidate.value.begin() + static_cast<long>(b) + 1);
+    t.assign(p.reference.value.begin() + static_cast<long>(a),
+             p.reference.value.begin() + static_cast<long>(b) + 1);
+    c.assign(p.candidate.value.begin() + static_cast<long>(a),
+             p.candidate.value.begin() + static_cast<long>(b) + 1);
     text = "reference=signal\n" + text;
   }
   if (t.size() < kMinSamples) {
-    ThrowInputError({.file = reference.name, .key = "cora", .rule = "fewer than 3 samples to rate"});
+    ThrowInputError(
+        {.file = reference.name, .key = "cora", .rule = "fewer than 3 samples to rate"});
   }
   return MakeResult(ScoreCora(t, c, {}, o), o, dt, text, what, t.size());
 }
 
 RatingResult RateCoraBand(const SampledBand& band, const CoraOptions& o) {
   CheckCoraOptions(o);
-  const Signal grid{.name = "response on the corridor's span", .time = band.time,
-                    .value = band.response};
+  const Signal grid{
+      .name = "response on the corridor's span", .time = band.time, .value = band.response};
   const double dt = RequireUniformStep(grid, "response");
   std::vector<double> t = band.mean, c = band.response, sg = band.sd;
   std::string text = band.reference_text + "sigma=band_sd\n";
   if (o.interval == "automatic") {
     std::string iv;
     const auto [a, b] = AutomaticRange(band.time, band.mean, o, &iv);
-    t.assign(band.mean.begin() + static_cast<long>(a), band.mean.begin() + static_cast<long>(b) + 1);
-    c.assign(band.response.begin() + static_cast<long>(a), band.response.begin() + static_cast<long>(b) + 1);
+    t.assign(band.mean.begin() + static_cast<long>(a),
+             band.mean.begin() + static_cast<long>(b) + 1);
+    c.assign(band.response.begin() + static_cast<long>(a),
+             band.response.begin() + static_cast<long>(b) + 1);
     sg.assign(band.sd.begin() + static_cast<long>(a), band.sd.begin() + static_cast<long>(b) + 1);
     text += iv;
   }

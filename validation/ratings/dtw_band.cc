@@ -51,8 +51,14 @@ WarpedSums CalcWarpedSums(std::span<const double> x, std::span<const double> y, 
     std::swap(d1, d0);  // d1 <- a-1, d0 <- the oldest buffer, overwritten below
     const size_t l = lo[a], h = hi[a];
     const double* yj = yr.data() + (m - 1 - a);
-    kernels::DtwDiagonalStep(d1 + l, d1 + l + 1, d2 + l, x.data() + l, yj + l, d0 + l + 1,
-                             step.data() + offset[a], h - l + 1);
+    kernels::DtwDiagonalStep(d1 + l,
+                             d1 + l + 1,
+                             d2 + l,
+                             x.data() + l,
+                             yj + l,
+                             d0 + l + 1,
+                             step.data() + offset[a],
+                             h - l + 1);
     // the neighbours just outside the band are read by the next two diagonals
     d0[l] = kInf;
     d0[h + 2] = kInf;

@@ -28,8 +28,11 @@ double IntPow(double x, int k) {
   return r;
 }
 
-double CorridorScore(std::span<const double> t, std::span<const double> c,
-                     const Iso18571Options& o, const InnerCorridor* inner, double t_norm) {
+double CorridorScore(std::span<const double> t,
+                     std::span<const double> c,
+                     const Iso18571Options& o,
+                     const InnerCorridor* inner,
+                     double t_norm) {
   const size_t n = t.size();
   double sum = 0;
   if (inner == nullptr) {
@@ -99,37 +102,45 @@ std::vector<double> SmoothedSlope(std::span<const double> v) {
 void CheckIso18571Options(const Iso18571Options& o) {
   Diagnostics diag;
   if (!(o.a_0 < o.b_0)) {
-    diag.Add({.key = "iso18571.a_0", .value = fmt::format("{}", o.a_0),
+    diag.Add({.key = "iso18571.a_0",
+              .value = fmt::format("{}", o.a_0),
               .rule = fmt::format("must be smaller than b_0 = {}", o.b_0)});
   }
-  for (const auto& [name, k] : {std::pair{"k_z", o.k_z}, std::pair{"k_p", o.k_p},
-                                std::pair{"k_m", o.k_m}, std::pair{"k_s", o.k_s}}) {
+  for (const auto& [name, k] : {std::pair{"k_z", o.k_z},
+                                std::pair{"k_p", o.k_p},
+                                std::pair{"k_m", o.k_m},
+                                std::pair{"k_s", o.k_s}}) {
     if (k < 1 || k > 3) {
-      diag.Add({.key = fmt::format("iso18571.{}", name), .value = std::to_string(k),
+      diag.Add({.key = fmt::format("iso18571.{}", name),
+                .value = std::to_string(k),
                 .rule = "must be 1, 2 or 3"});
     }
   }
   const double sum = o.w_z + o.w_p + o.w_m + o.w_s;
-  if (!(std::abs(sum - 1.0) <= kWeightSumTol) || o.w_z < 0 || o.w_p < 0 || o.w_m < 0 ||
-      o.w_s < 0) {
-    diag.Add({.key = "iso18571.w_z+w_p+w_m+w_s", .value = fmt::format("{}", sum),
+  if (!(std::abs(sum - 1.0) <= kWeightSumTol) || o.w_z < 0 || o.w_p < 0 || o.w_m < 0 || o.w_s < 0) {
+    diag.Add({.key = "iso18571.w_z+w_p+w_m+w_s",
+              .value = fmt::format("{}", sum),
               .rule = "the weights must be >= 0 and sum to 1",
               .fix = "biofid does not renormalise weights; adjust them"});
   }
   if (!(o.eps_m > 0) || !(o.e_s > 0) || !(o.max_shift_fraction > 0 && o.max_shift_fraction < 1) ||
       !(o.dtw_window_fraction > 0 && o.dtw_window_fraction <= 1)) {
-    diag.Add({.key = "iso18571", .rule = "eps_m, e_s > 0; 0 < max_shift_fraction < 1; "
-                                         "0 < dtw_window_fraction <= 1"});
+    diag.Add({.key = "iso18571",
+              .rule = "eps_m, e_s > 0; 0 < max_shift_fraction < 1; "
+                      "0 < dtw_window_fraction <= 1"});
   }
   if (o.alignment != "reference_grid" && o.alignment != "none") {
-    diag.Add({.key = "iso18571.alignment", .value = o.alignment,
+    diag.Add({.key = "iso18571.alignment",
+              .value = o.alignment,
               .rule = "must be reference_grid or none"});
   }
   diag.ThrowIfAny();
 }
 
-Iso18571Scores ScoreIso18571(std::span<const double> t, std::span<const double> c,
-                             const Iso18571Options& o, const InnerCorridor* inner,
+Iso18571Scores ScoreIso18571(std::span<const double> t,
+                             std::span<const double> c,
+                             const Iso18571Options& o,
+                             const InnerCorridor* inner,
                              bool search_phase) {
   const size_t n = t.size();
   Iso18571Scores s;
@@ -223,8 +234,10 @@ Iso18571Scores ScoreIso18571(std::span<const double> t, std::span<const double> 
   return s;
 }
 
-RatingResult MakeIso18571Result(const Iso18571Scores& s, const Iso18571Options& options,
-                                double dt, const std::string& reference_text,
+RatingResult MakeIso18571Result(const Iso18571Scores& s,
+                                const Iso18571Options& options,
+                                double dt,
+                                const std::string& reference_text,
                                 const std::string& summary_prefix) {
   RatingResult r;
   r.method = "iso18571";
@@ -247,12 +260,21 @@ RatingResult MakeIso18571Result(const Iso18571Scores& s, const Iso18571Options& 
   r.summary = fmt::format(
       "{}ISO/TS 18571 R = {:.3f} ({}): Z {:.3f}, EP {:.3f} (shift {} samples = {:.4g} s), EM "
       "{:.3f}, ES {:.3f} over {} samples",
-      summary_prefix, s.R, GradeOf(s.R), s.Z, s.EP, s.shift, signed_shift * dt, s.EM, s.ES,
+      summary_prefix,
+      s.R,
+      GradeOf(s.R),
+      s.Z,
+      s.EP,
+      s.shift,
+      signed_shift * dt,
+      s.EM,
+      s.ES,
       s.samples);
   return r;
 }
 
-RatingResult RateIso18571(const Signal& reference, const Signal& candidate,
+RatingResult RateIso18571(const Signal& reference,
+                          const Signal& candidate,
                           const Iso18571Options& options) {
   CheckIso18571Options(options);
   RequireValidSignal(reference, "reference", kMinSamples);
@@ -264,10 +286,14 @@ RatingResult RateIso18571(const Signal& reference, const Signal& candidate,
   AlignedPair aligned;
   if (!SameTimeGrid(reference, candidate)) {
     if (options.alignment == "none") {
-      ThrowInputError({.file = candidate.name, .key = "iso18571.alignment", .value = "none",
+      ThrowInputError({.file = candidate.name,
+                       .key = "iso18571.alignment",
+                       .value = "none",
                        .rule = fmt::format("the time grids of '{}' ({} samples) and '{}' ({} "
                                            "samples) differ",
-                                           reference.name, reference.size(), candidate.name,
+                                           reference.name,
+                                           reference.size(),
+                                           candidate.name,
                                            candidate.size()),
                        .fix = "resample both onto one grid or use alignment: reference_grid"});
     }

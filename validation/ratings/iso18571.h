@@ -39,16 +39,16 @@
 namespace biofid::validation {
 
 struct Iso18571Options {
-  double a_0 = 0.05;                // inner corridor half-width / max|T|
-  double b_0 = 0.5;                 // outer corridor half-width / max|T|
-  int k_z = 2;                      // corridor exponent
-  int k_p = 1;                      // phase exponent
-  int k_m = 1;                      // magnitude exponent
-  int k_s = 1;                      // slope exponent (fixed 1 in the reference code)
-  double eps_m = 0.5;               // magnitude error at which EM reaches 0
-  double e_s = 2.0;                 // slope error at which ES reaches 0
-  double max_shift_fraction = 0.2;  // largest phase shift / N (= 1 - init_min)
-  double dtw_window_fraction = 0.1; // Sakoe-Chiba band radius / m
+  double a_0 = 0.05;                 // inner corridor half-width / max|T|
+  double b_0 = 0.5;                  // outer corridor half-width / max|T|
+  int k_z = 2;                       // corridor exponent
+  int k_p = 1;                       // phase exponent
+  int k_m = 1;                       // magnitude exponent
+  int k_s = 1;                       // slope exponent (fixed 1 in the reference code)
+  double eps_m = 0.5;                // magnitude error at which EM reaches 0
+  double e_s = 2.0;                  // slope error at which ES reaches 0
+  double max_shift_fraction = 0.2;   // largest phase shift / N (= 1 - init_min)
+  double dtw_window_fraction = 0.1;  // Sakoe-Chiba band radius / m
   double w_z = 0.4;
   double w_p = 0.2;
   double w_m = 0.2;
@@ -57,31 +57,48 @@ struct Iso18571Options {
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("a_0", &a_0, {.doc = "inner corridor half-width as a fraction of max|reference|",
-                           .optional = true, .ge = 0.0, .lt = 1.0});
-    a->Visit("b_0", &b_0, {.doc = "outer corridor half-width as a fraction of max|reference|",
-                           .optional = true, .gt = 0.0});
-    a->Visit("k_z", &k_z, {.doc = "corridor exponent", .optional = true, .one_of = {"1", "2", "3"}});
+    a->Visit("a_0",
+             &a_0,
+             {.doc = "inner corridor half-width as a fraction of max|reference|",
+              .optional = true,
+              .ge = 0.0,
+              .lt = 1.0});
+    a->Visit("b_0",
+             &b_0,
+             {.doc = "outer corridor half-width as a fraction of max|reference|",
+              .optional = true,
+              .gt = 0.0});
+    a->Visit(
+        "k_z", &k_z, {.doc = "corridor exponent", .optional = true, .one_of = {"1", "2", "3"}});
     a->Visit("k_p", &k_p, {.doc = "phase exponent", .optional = true, .one_of = {"1", "2", "3"}});
-    a->Visit("k_m", &k_m, {.doc = "magnitude exponent", .optional = true, .one_of = {"1", "2", "3"}});
+    a->Visit(
+        "k_m", &k_m, {.doc = "magnitude exponent", .optional = true, .one_of = {"1", "2", "3"}});
     a->Visit("k_s", &k_s, {.doc = "slope exponent", .optional = true, .one_of = {"1", "2", "3"}});
-    a->Visit("eps_m", &eps_m, {.doc = "magnitude error at which EM is 0", .optional = true,
-                               .gt = 0.0});
+    a->Visit(
+        "eps_m", &eps_m, {.doc = "magnitude error at which EM is 0", .optional = true, .gt = 0.0});
     a->Visit("e_s", &e_s, {.doc = "slope error at which ES is 0", .optional = true, .gt = 0.0});
-    a->Visit("max_shift_fraction", &max_shift_fraction,
+    a->Visit("max_shift_fraction",
+             &max_shift_fraction,
              {.doc = "largest phase shift as a fraction of the samples (1 - init_min)",
-              .optional = true, .gt = 0.0, .lt = 1.0});
-    a->Visit("dtw_window_fraction", &dtw_window_fraction,
-             {.doc = "DTW band radius as a fraction of the samples", .optional = true, .gt = 0.0,
+              .optional = true,
+              .gt = 0.0,
+              .lt = 1.0});
+    a->Visit("dtw_window_fraction",
+             &dtw_window_fraction,
+             {.doc = "DTW band radius as a fraction of the samples",
+              .optional = true,
+              .gt = 0.0,
               .le = 1.0});
     a->Visit("w_z", &w_z, {.doc = "weight of Z", .optional = true, .ge = 0.0, .le = 1.0});
     a->Visit("w_p", &w_p, {.doc = "weight of EP", .optional = true, .ge = 0.0, .le = 1.0});
     a->Visit("w_m", &w_m, {.doc = "weight of EM", .optional = true, .ge = 0.0, .le = 1.0});
     a->Visit("w_s", &w_s, {.doc = "weight of ES", .optional = true, .ge = 0.0, .le = 1.0});
-    a->Visit("alignment", &alignment,
+    a->Visit("alignment",
+             &alignment,
              {.doc = "different time grids: reference_grid (cut to the common interval, "
                      "candidate interpolated on the reference samples) or none (an error)",
-              .optional = true, .one_of = {"reference_grid", "none"}});
+              .optional = true,
+              .one_of = {"reference_grid", "none"}});
   }
 };
 
@@ -99,16 +116,16 @@ struct InnerCorridor {
 
 struct Iso18571Scores {
   double Z = 0, EP = 0, EM = 0, ES = 0, R = 0;
-  size_t samples = 0;                   // N
-  size_t shift = 0;                     // n_eps [samples]
-  size_t reference_start = 0;           // first sample of the shifted reference
-  size_t candidate_start = 0;           // first sample of the shifted candidate
-  size_t shifted_length = 0;            // m
-  std::optional<double> correlation;    // rho at the shift; empty when undefined
+  size_t samples = 0;                 // N
+  size_t shift = 0;                   // n_eps [samples]
+  size_t reference_start = 0;         // first sample of the shifted reference
+  size_t candidate_start = 0;         // first sample of the shifted candidate
+  size_t shifted_length = 0;          // m
+  std::optional<double> correlation;  // rho at the shift; empty when undefined
   size_t dtw_path_length = 0;
   std::optional<double> magnitude_error;  // e_mag; empty when sum|T_w| = 0
   std::optional<double> slope_error;      // e_slope; empty when sum|T'| = 0
-  double reference_norm = 0;            // max|T|
+  double reference_norm = 0;              // max|T|
   std::vector<std::string> warnings;
 };
 
@@ -116,18 +133,23 @@ struct Iso18571Scores {
 // caller or by RateIso18571). `inner` replaces the standard inner corridor when given.
 // `search_phase` false skips the phase search (n_eps = 0, EP = 1), for parametrisations that
 // fix both ends (x-y curves along arc length).
-Iso18571Scores ScoreIso18571(std::span<const double> reference, std::span<const double> candidate,
-                             const Iso18571Options& options, const InnerCorridor* inner = nullptr,
+Iso18571Scores ScoreIso18571(std::span<const double> reference,
+                             std::span<const double> candidate,
+                             const Iso18571Options& options,
+                             const InnerCorridor* inner = nullptr,
                              bool search_phase = true);
 
 // Validates and aligns two signals, scores them and fills a RatingResult (method "iso18571").
-RatingResult RateIso18571(const Signal& reference, const Signal& candidate,
+RatingResult RateIso18571(const Signal& reference,
+                          const Signal& candidate,
                           const Iso18571Options& options);
 
 // Builds the RatingResult of `scores` (shared with the band ratings). `dt` converts the shift
 // to seconds; `reference_text` says what the reference was (it goes into the parameters).
-RatingResult MakeIso18571Result(const Iso18571Scores& scores, const Iso18571Options& options,
-                                double dt, const std::string& reference_text,
+RatingResult MakeIso18571Result(const Iso18571Scores& scores,
+                                const Iso18571Options& options,
+                                double dt,
+                                const std::string& reference_text,
                                 const std::string& summary_prefix);
 
 }  // namespace biofid::validation

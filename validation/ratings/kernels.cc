@@ -47,8 +47,15 @@ inline void Cell(double u, double l, double g, double e, double* d, bool* up, bo
   *d = (*up ? u : (*left ? l : g)) + e * e;
 }
 
-void TailCells(const double* up, const double* left, const double* diag, const double* x,
-               const double* y, double* d, uint8_t* masks, size_t k, size_t count) {
+void TailCells(const double* up,
+               const double* left,
+               const double* diag,
+               const double* x,
+               const double* y,
+               double* d,
+               uint8_t* masks,
+               size_t k,
+               size_t count) {
   for (; k < count; ++k) {
     bool u = false, l = false;
     Cell(up[k], left[k], diag[k], x[k] - y[k], d + k, &u, &l);
@@ -86,12 +93,17 @@ __attribute__((target("avx512f"))) double DotAvx512(const double* a, const doubl
   return Combine(lane);
 }
 
-__attribute__((target("avx2"))) inline void Avx2Four(const double* up, const double* left,
-                                                     const double* diag, const double* x,
-                                                     const double* y, double* d, int* mu,
+__attribute__((target("avx2"))) inline void Avx2Four(const double* up,
+                                                     const double* left,
+                                                     const double* diag,
+                                                     const double* x,
+                                                     const double* y,
+                                                     double* d,
+                                                     int* mu,
                                                      int* ml) {
   const __m256d u = _mm256_loadu_pd(up), l = _mm256_loadu_pd(left), g = _mm256_loadu_pd(diag);
-  const __m256d take_up = _mm256_and_pd(_mm256_cmp_pd(u, l, _CMP_LE_OQ), _mm256_cmp_pd(u, g, _CMP_LE_OQ));
+  const __m256d take_up =
+      _mm256_and_pd(_mm256_cmp_pd(u, l, _CMP_LE_OQ), _mm256_cmp_pd(u, g, _CMP_LE_OQ));
   const __m256d take_left = _mm256_andnot_pd(take_up, _mm256_cmp_pd(l, g, _CMP_LE_OQ));
   const __m256d best = _mm256_min_pd(_mm256_min_pd(u, l), g);  // the minimum, whoever holds it
   const __m256d e = _mm256_sub_pd(_mm256_loadu_pd(x), _mm256_loadu_pd(y));
@@ -100,9 +112,13 @@ __attribute__((target("avx2"))) inline void Avx2Four(const double* up, const dou
   *ml = _mm256_movemask_pd(take_left);
 }
 
-__attribute__((target("avx2"))) void DtwAvx2(const double* up, const double* left,
-                                             const double* diag, const double* x,
-                                             const double* y, double* d, uint8_t* masks,
+__attribute__((target("avx2"))) void DtwAvx2(const double* up,
+                                             const double* left,
+                                             const double* diag,
+                                             const double* x,
+                                             const double* y,
+                                             double* d,
+                                             uint8_t* masks,
                                              size_t count) {
   size_t k = 0;
   for (; k + 8 <= count; k += 8) {
@@ -115,16 +131,22 @@ __attribute__((target("avx2"))) void DtwAvx2(const double* up, const double* lef
   TailCells(up, left, diag, x, y, d, masks, k, count);
 }
 
-__attribute__((target("avx512f"))) void DtwAvx512(const double* up, const double* left,
-                                                  const double* diag, const double* x,
-                                                  const double* y, double* d, uint8_t* masks,
+__attribute__((target("avx512f"))) void DtwAvx512(const double* up,
+                                                  const double* left,
+                                                  const double* diag,
+                                                  const double* x,
+                                                  const double* y,
+                                                  double* d,
+                                                  uint8_t* masks,
                                                   size_t count) {
   size_t k = 0;
   for (; k + 8 <= count; k += 8) {
     const __m512d u = _mm512_loadu_pd(up + k), l = _mm512_loadu_pd(left + k),
                   g = _mm512_loadu_pd(diag + k);
-    const __mmask8 take_up = _mm512_cmp_pd_mask(u, l, _CMP_LE_OQ) & _mm512_cmp_pd_mask(u, g, _CMP_LE_OQ);
-    const __mmask8 take_left = static_cast<__mmask8>(~take_up) & _mm512_cmp_pd_mask(l, g, _CMP_LE_OQ);
+    const __mmask8 take_up =
+        _mm512_cmp_pd_mask(u, l, _CMP_LE_OQ) & _mm512_cmp_pd_mask(u, g, _CMP_LE_OQ);
+    const __mmask8 take_left =
+        static_cast<__mmask8>(~take_up) & _mm512_cmp_pd_mask(l, g, _CMP_LE_OQ);
     const __m512d best = _mm512_min_pd(_mm512_min_pd(u, l), g);
     const __m512d e = _mm512_sub_pd(_mm512_loadu_pd(x + k), _mm512_loadu_pd(y + k));
     _mm512_storeu_pd(d + k, _mm512_add_pd(best, _mm512_mul_pd(e, e)));
@@ -145,8 +167,14 @@ double StridedDot(const double* a, const double* b, size_t n) {
   return DotScalar(a, b, n);
 }
 
-void DtwDiagonalStep(const double* up, const double* left, const double* diag, const double* x,
-                     const double* y, double* d, uint8_t* masks, size_t count) {
+void DtwDiagonalStep(const double* up,
+                     const double* left,
+                     const double* diag,
+                     const double* x,
+                     const double* y,
+                     double* d,
+                     uint8_t* masks,
+                     size_t count) {
 #if BIOFID_X86
   if (kIsa == Isa::kAvx512) return DtwAvx512(up, left, diag, x, y, d, masks, count);
   if (kIsa == Isa::kAvx2) return DtwAvx2(up, left, diag, x, y, d, masks, count);
@@ -158,10 +186,14 @@ namespace {
 
 bool Pick(const char* name, Isa* isa) {
   const std::string n = name;
-  if (n == "scalar") *isa = Isa::kScalar;
-  else if (n == "avx2") *isa = Isa::kAvx2;
-  else if (n == "avx512") *isa = Isa::kAvx512;
-  else return false;
+  if (n == "scalar")
+    *isa = Isa::kScalar;
+  else if (n == "avx2")
+    *isa = Isa::kAvx2;
+  else if (n == "avx512")
+    *isa = Isa::kAvx512;
+  else
+    return false;
   // the machine must support it (kIsa is the best it has)
   return static_cast<int>(*isa) <= static_cast<int>(kIsa);
 }
@@ -179,8 +211,15 @@ bool StridedDotWith(const char* name, const double* a, const double* b, size_t n
   return true;
 }
 
-bool DtwDiagonalStepWith(const char* name, const double* up, const double* left, const double* diag,
-                         const double* x, const double* y, double* d, uint8_t* masks, size_t count) {
+bool DtwDiagonalStepWith(const char* name,
+                         const double* up,
+                         const double* left,
+                         const double* diag,
+                         const double* x,
+                         const double* y,
+                         double* d,
+                         uint8_t* masks,
+                         size_t count) {
   Isa isa;
   if (!Pick(name, &isa)) return false;
 #if BIOFID_X86
@@ -193,9 +232,12 @@ bool DtwDiagonalStepWith(const char* name, const double* up, const double* left,
 
 const char* KernelIsa() {
   switch (kIsa) {
-    case Isa::kAvx512: return "avx512";
-    case Isa::kAvx2: return "avx2";
-    default: return "scalar";
+    case Isa::kAvx512:
+      return "avx512";
+    case Isa::kAvx2:
+      return "avx2";
+    default:
+      return "scalar";
   }
 }
 

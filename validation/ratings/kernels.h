@@ -18,8 +18,14 @@ double StridedDot(const double* a, const double* b, size_t n);
 // minimum in the order up, left, diag as two bit masks per group of 8 cells:
 // masks[2 g] bit q = "up" for cell 8 g + q, masks[2 g + 1] bit q = "left"; neither = diagonal.
 // `masks` holds 2 ceil(count / 8) bytes.
-void DtwDiagonalStep(const double* up, const double* left, const double* diag, const double* x,
-                     const double* y, double* d, uint8_t* masks, size_t count);
+void DtwDiagonalStep(const double* up,
+                     const double* left,
+                     const double* diag,
+                     const double* x,
+                     const double* y,
+                     double* d,
+                     uint8_t* masks,
+                     size_t count);
 
 // The step of cell k from the masks: 0 up, 1 left, 2 diagonal.
 inline int DtwStepOf(const uint8_t* masks, size_t k) {
@@ -36,7 +42,14 @@ const char* KernelIsa();
 // For tests: run a given implementation ("scalar", "avx2", "avx512"); false when this machine
 // (or build) cannot run it.
 bool StridedDotWith(const char* isa, const double* a, const double* b, size_t n, double* out);
-bool DtwDiagonalStepWith(const char* isa, const double* up, const double* left, const double* diag,
-                         const double* x, const double* y, double* d, uint8_t* masks, size_t count);
+bool DtwDiagonalStepWith(const char* isa,
+                         const double* up,
+                         const double* left,
+                         const double* diag,
+                         const double* x,
+                         const double* y,
+                         double* d,
+                         uint8_t* masks,
+                         size_t count);
 
 }  // namespace biofid::validation::kernels

@@ -8,10 +8,15 @@
 
 namespace biofid::validation {
 
-void OptionMapReader::Report(const std::string& key, const std::string& value,
-                             const std::string& rule, const std::string& fix) {
-  diag_->Add({.file = origin_, .key = fmt::format("{}.{}", method_, key), .value = value,
-              .rule = rule, .fix = fix});
+void OptionMapReader::Report(const std::string& key,
+                             const std::string& value,
+                             const std::string& rule,
+                             const std::string& fix) {
+  diag_->Add({.file = origin_,
+              .key = fmt::format("{}.{}", method_, key),
+              .value = value,
+              .rule = rule,
+              .fix = fix});
 }
 
 void OptionMapReader::Finish() {
@@ -19,23 +24,31 @@ void OptionMapReader::Finish() {
   for (const auto& [key, value] : values_) {
     if (visited_.count(key)) continue;
     const std::string guess = DidYouMean(key, known);
-    Report(key, value, fmt::format("unknown option of rating method '{}'", method_),
+    Report(key,
+           value,
+           fmt::format("unknown option of rating method '{}'", method_),
            guess.empty() ? fmt::format("known options: {}", fmt::join(known, ", "))
                          : fmt::format("did you mean '{}'?", guess));
   }
 }
 
-void OptionMapReader::CheckBounds(const char* key, const std::string& text, double si,
+void OptionMapReader::CheckBounds(const char* key,
+                                  const std::string& text,
+                                  double si,
                                   const Field& field) {
   const std::string unit = field.unit ? " " + field.unit->SiUnit() : "";
-  auto bound = [&](const char* op, double b) { return fmt::format("must be {} {}{}", op, b, unit); };
+  auto bound = [&](const char* op, double b) {
+    return fmt::format("must be {} {}{}", op, b, unit);
+  };
   if (field.gt && !(si > *field.gt)) Report(key, text, bound(">", *field.gt));
   if (field.ge && !(si >= *field.ge)) Report(key, text, bound(">=", *field.ge));
   if (field.lt && !(si < *field.lt)) Report(key, text, bound("<", *field.lt));
   if (field.le && !(si <= *field.le)) Report(key, text, bound("<=", *field.le));
 }
 
-bool OptionMapReader::Read(const char* key, const std::string& text, double* value,
+bool OptionMapReader::Read(const char* key,
+                           const std::string& text,
+                           double* value,
                            const Field& field) {
   const bool quantity = field.quantity || (field.unit && !(*field.unit == Dimension::None()));
   const Quantity q = ParseQuantity(text, field.unit.value_or(Dimension::None()));
@@ -48,7 +61,9 @@ bool OptionMapReader::Read(const char* key, const std::string& text, double* val
   return true;
 }
 
-bool OptionMapReader::Read(const char* key, const std::string& text, int* value,
+bool OptionMapReader::Read(const char* key,
+                           const std::string& text,
+                           int* value,
                            const Field& field) {
   int parsed = 0;
   const char* end = text.data() + text.size();
@@ -75,12 +90,16 @@ bool OptionMapReader::Read(const char* key, const std::string& text, bool* value
   return true;
 }
 
-bool OptionMapReader::Read(const char* key, const std::string& text, std::string* value,
+bool OptionMapReader::Read(const char* key,
+                           const std::string& text,
+                           std::string* value,
                            const Field& field) {
   if (!field.one_of.empty() &&
       std::find(field.one_of.begin(), field.one_of.end(), text) == field.one_of.end()) {
     const std::string guess = DidYouMean(text, field.one_of);
-    Report(key, text, fmt::format("must be one of: {}", fmt::join(field.one_of, ", ")),
+    Report(key,
+           text,
+           fmt::format("must be one of: {}", fmt::join(field.one_of, ", ")),
            guess.empty() ? "" : fmt::format("did you mean '{}'?", guess));
     return false;
   }

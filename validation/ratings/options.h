@@ -30,7 +30,9 @@ using OptionMap = std::map<std::string, std::string>;
 
 class OptionMapReader {
  public:
-  OptionMapReader(const OptionMap& values, std::string method, std::string origin,
+  OptionMapReader(const OptionMap& values,
+                  std::string method,
+                  std::string origin,
                   Diagnostics* diag)
       : values_(values), method_(std::move(method)), origin_(std::move(origin)), diag_(diag) {}
 
@@ -55,7 +57,9 @@ class OptionMapReader {
   bool Read(const char* key, const std::string& text, int* value, const Field& field);
   bool Read(const char* key, const std::string& text, bool* value, const Field& field);
   bool Read(const char* key, const std::string& text, std::string* value, const Field& field);
-  void Report(const std::string& key, const std::string& value, const std::string& rule,
+  void Report(const std::string& key,
+              const std::string& value,
+              const std::string& rule,
               const std::string& fix = "");
   void CheckBounds(const char* key, const std::string& text, double si, const Field& field);
 
@@ -71,8 +75,10 @@ class CanonicalWriter {
   template <class T>
   void Visit(const char* key, T* value, const Field& = {}) {
     if constexpr (IsOptional<T>::value) {
-      if (value->has_value()) Write(key, **value);
-      else text_ += fmt::format("{}=default\n", key);
+      if (value->has_value())
+        Write(key, **value);
+      else
+        text_ += fmt::format("{}=default\n", key);
     } else {
       Write(key, *value);
     }
@@ -88,7 +94,9 @@ class CanonicalWriter {
 };
 
 template <class T>
-T ReadOptions(const OptionMap& values, const std::string& method, const std::string& origin,
+T ReadOptions(const OptionMap& values,
+              const std::string& method,
+              const std::string& origin,
               Diagnostics* diag) {
   T options{};
   OptionMapReader reader(values, method, origin, diag);

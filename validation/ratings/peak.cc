@@ -20,7 +20,8 @@ struct Extreme {
   double time = 0;
 };
 
-Extreme ExtremeOf(const std::vector<double>& t, const std::vector<double>& v,
+Extreme ExtremeOf(const std::vector<double>& t,
+                  const std::vector<double>& v,
                   const std::string& direction) {
   Extreme e{v[0], t[0]};
   for (size_t i = 1; i < v.size(); ++i) {
@@ -34,7 +35,8 @@ Extreme ExtremeOf(const std::vector<double>& t, const std::vector<double>& v,
 }
 
 // "auto": the sign of the largest magnitude among the given values.
-std::string Resolve(const std::string& direction, const std::vector<const std::vector<double>*>& vs) {
+std::string Resolve(const std::string& direction,
+                    const std::vector<const std::vector<double>*>& vs) {
   if (direction != "auto") return direction;
   double best = 0;
   for (const auto* v : vs) {
@@ -50,9 +52,13 @@ struct Range {
   std::optional<double> t_lo, t_hi;  // s from the corridor's start
 };
 
-RatingResult Finish(const Extreme& p, const Range& range, double t_start,
-                    const std::string& direction, const PeakOptions& o,
-                    const std::string& reference_text, const std::string& what) {
+RatingResult Finish(const Extreme& p,
+                    const Range& range,
+                    double t_start,
+                    const std::string& direction,
+                    const PeakOptions& o,
+                    const std::string& reference_text,
+                    const std::string& what) {
   RatingResult r;
   r.method = "peak";
   r.parameters = "method=peak\ndeviation=relative_to_nearer_bound\n" + CanonicalOptions(o) +
@@ -60,7 +66,8 @@ RatingResult Finish(const Extreme& p, const Range& range, double t_start,
   SealParameters(&r);
   const double dv = PeakDeviation(p.value, range.lo, range.hi);
   const double sv = PeakScore(dv, o.tolerance);
-  r.subscores = {{"peak_value", sv}, {"value_deviation", dv},
+  r.subscores = {{"peak_value", sv},
+                 {"value_deviation", dv},
                  {"within_tolerance", std::abs(dv) <= o.tolerance ? 1.0 : 0.0},
                  {"peak_value_si", p.value}};
   r.score = sv;
@@ -72,13 +79,20 @@ RatingResult Finish(const Extreme& p, const Range& range, double t_start,
     r.subscores.push_back({"time_deviation", dt});
     r.score = 0.5 * (sv + st);
     time_text = fmt::format("time {:.4g} s vs [{:.4g}, {:.4g}] s (deviation {:+.1f} %)",
-                            p.time, t_start + std::min(*range.t_lo, *range.t_hi),
-                            t_start + std::max(*range.t_lo, *range.t_hi), 100 * dt);
+                            p.time,
+                            t_start + std::min(*range.t_lo, *range.t_hi),
+                            t_start + std::max(*range.t_lo, *range.t_hi),
+                            100 * dt);
   }
   r.subscores.push_back({"peak_time_s", p.time});
   r.summary = fmt::format("{} peak {:.4g} vs {} range [{:.4g}, {:.4g}] (deviation {:+.1f} %); {}",
-                          direction, p.value, what, std::min(range.lo, range.hi),
-                          std::max(range.lo, range.hi), 100 * dv, time_text);
+                          direction,
+                          p.value,
+                          what,
+                          std::min(range.lo, range.hi),
+                          std::max(range.lo, range.hi),
+                          100 * dv,
+                          time_text);
   return r;
 }
 
@@ -110,7 +124,8 @@ double PeakScore(double deviation, double tolerance) {
   return std::max(0.0, 1.0 - std::abs(deviation) / tolerance);
 }
 
-RatingResult RatePeak(const Signal& response, const corridors::Corridor& corridor,
+RatingResult RatePeak(const Signal& response,
+                      const corridors::Corridor& corridor,
                       const PeakOptions& o) {
   RequireValidSignal(response, "response", 1);
   RequireCorridorDimension(corridor, response.dimension, response.name);
@@ -124,8 +139,13 @@ RatingResult RatePeak(const Signal& response, const corridors::Corridor& corrido
     const Extreme hi = ExtremeOf(band->upper.x, band->upper.y, dir);
     const double t0 = std::min(band->lower.x.front(), band->upper.x.front());
     const Range range{.lo = lo.value, .hi = hi.value, .t_lo = lo.time - t0, .t_hi = hi.time - t0};
-    return Finish(ExtremeOf(response.time, response.value, dir), range, t0, dir, o,
-                  "reference=time_band\nrange=extremes_of_boundaries\n", "corridor peak");
+    return Finish(ExtremeOf(response.time, response.value, dir),
+                  range,
+                  t0,
+                  dir,
+                  o,
+                  "reference=time_band\nrange=extremes_of_boundaries\n",
+                  "corridor peak");
   }
   if (const auto* target = std::get_if<corridors::PeakTarget>(&corridor.shape)) {
     const std::vector<double> m{target->mean};
@@ -137,12 +157,18 @@ RatingResult RatePeak(const Signal& response, const corridors::Corridor& corrido
       range.t_lo = *target->time_mean - o.sd_factor * sd;
       range.t_hi = *target->time_mean + o.sd_factor * sd;
     }
-    return Finish(ExtremeOf(response.time, response.value, dir), range, 0.0, dir, o,
-                  "reference=peak_target\nrange=mean+-sd_factor*sd\n", "target");
+    return Finish(ExtremeOf(response.time, response.value, dir),
+                  range,
+                  0.0,
+                  dir,
+                  o,
+                  "reference=peak_target\nrange=mean+-sd_factor*sd\n",
+                  "target");
   }
   if (const auto* set = std::get_if<corridors::SpecimenSet>(&corridor.shape)) {
     if (!set->time_history || set->curves.size() < 2) {
-      ThrowInputError({.file = response.name, .key = "corridor",
+      ThrowInputError({.file = response.name,
+                       .key = "corridor",
                        .rule = "a peak rating against specimens needs at least 2 specimen time "
                                "histories"});
     }
@@ -165,18 +191,24 @@ RatingResult RatePeak(const Signal& response, const corridors::Corridor& corrido
     const Range tr = MeanSd(times, o.sd_factor);
     range.t_lo = tr.lo;
     range.t_hi = tr.hi;
-    return Finish(ExtremeOf(response.time, response.value, dir), range, t0, dir, o,
+    return Finish(ExtremeOf(response.time, response.value, dir),
+                  range,
+                  t0,
+                  dir,
+                  o,
                   fmt::format("reference=specimens\nspecimens={}\nrange=mean+-sd_factor*sd of "
                               "specimen peaks\n",
                               set->curves.size()),
                   "specimens' peak");
   }
-  ThrowInputError({.file = response.name, .key = "corridor",
+  ThrowInputError({.file = response.name,
+                   .key = "corridor",
                    .rule = "a time-history peak rating needs a time band, peak target or specimen "
                            "set; an x-y band needs an x-y response"});
 }
 
-RatingResult RateXyPeak(const Curve& response, const corridors::XyBand& band,
+RatingResult RateXyPeak(const Curve& response,
+                        const corridors::XyBand& band,
                         const PeakOptions& o) {
   for (const Curve* c : {&response, &band.lower, &band.upper}) {
     const std::string why = CheckCurve(*c, 1);
@@ -193,21 +225,26 @@ RatingResult RateXyPeak(const Curve& response, const corridors::XyBand& band,
                  "reference=xy_band\nrange=max_of_boundaries\ndirection_used=max\n";
   SealParameters(&r);
   r.score = 0.5 * (sy + sx);
-  r.subscores = {{"peak_y", sy},
-                 {"peak_x", sx},
-                 {"y_deviation", dy},
-                 {"x_deviation", dx},
-                 {"within_tolerance",
-                  std::abs(dy) <= o.tolerance && std::abs(dx) <= o.tolerance ? 1.0 : 0.0},
-                 {"peak_y_si", py},
-                 {"peak_x_si", px}};
-  r.summary = fmt::format("peak y {:.4g} (deviation {:+.1f} %), peak x {:.4g} (deviation "
-                          "{:+.1f} %) against the x-y band's boundary maxima",
-                          py, 100 * dy, px, 100 * dx);
+  r.subscores = {
+      {"peak_y", sy},
+      {"peak_x", sx},
+      {"y_deviation", dy},
+      {"x_deviation", dx},
+      {"within_tolerance", std::abs(dy) <= o.tolerance && std::abs(dx) <= o.tolerance ? 1.0 : 0.0},
+      {"peak_y_si", py},
+      {"peak_x_si", px}};
+  r.summary = fmt::format(
+      "peak y {:.4g} (deviation {:+.1f} %), peak x {:.4g} (deviation "
+      "{:+.1f} %) against the x-y band's boundary maxima",
+      py,
+      100 * dy,
+      px,
+      100 * dx);
   return r;
 }
 
-RatingResult RatePeakAgainstSignal(const Signal& response, const Signal& reference,
+RatingResult RatePeakAgainstSignal(const Signal& response,
+                                   const Signal& reference,
                                    const PeakOptions& o) {
   RequireValidSignal(response, "candidate", 1);
   RequireValidSignal(reference, "reference", 1);
@@ -216,8 +253,13 @@ RatingResult RatePeakAgainstSignal(const Signal& response, const Signal& referen
   const Extreme ref = ExtremeOf(reference.time, reference.value, dir);
   const double t0 = reference.time.front();
   const Range range{.lo = ref.value, .hi = ref.value, .t_lo = ref.time - t0, .t_hi = ref.time - t0};
-  return Finish(ExtremeOf(response.time, response.value, dir), range, t0, dir, o,
-                "reference=signal\nrange=reference_peak\n", "reference");
+  return Finish(ExtremeOf(response.time, response.value, dir),
+                range,
+                t0,
+                dir,
+                o,
+                "reference=signal\nrange=reference_peak\n",
+                "reference");
 }
 
 }  // namespace biofid::validation

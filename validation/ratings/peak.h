@@ -35,22 +35,33 @@ struct PeakOptions {
   double time_tolerance = 0.2;  // the same for the peak time
   std::string direction = "auto";
   bool rate_time = true;
-  double sd_factor = 1.0;       // PeakTarget and specimens: range mean -+ sd_factor SD
+  double sd_factor = 1.0;  // PeakTarget and specimens: range mean -+ sd_factor SD
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("tolerance", &tolerance,
+    a->Visit("tolerance",
+             &tolerance,
              {.doc = "relative deviation from the corridor's peak range where the score is 0",
-              .optional = true, .quantity = true, .gt = 0.0});
-    a->Visit("time_tolerance", &time_tolerance,
+              .optional = true,
+              .quantity = true,
+              .gt = 0.0});
+    a->Visit("time_tolerance",
+             &time_tolerance,
              {.doc = "the same for the peak time (measured from the corridor's start)",
-              .optional = true, .quantity = true, .gt = 0.0});
-    a->Visit("direction", &direction, {.doc = "which peak: max, min, abs or auto", .optional = true,
-                                       .one_of = {"auto", "max", "min", "abs"}});
+              .optional = true,
+              .quantity = true,
+              .gt = 0.0});
+    a->Visit("direction",
+             &direction,
+             {.doc = "which peak: max, min, abs or auto",
+              .optional = true,
+              .one_of = {"auto", "max", "min", "abs"}});
     a->Visit("rate_time", &rate_time, {.doc = "rate the peak's time too", .optional = true});
-    a->Visit("sd_factor", &sd_factor,
+    a->Visit("sd_factor",
+             &sd_factor,
              {.doc = "peak targets and specimen sets: range mean -+ sd_factor SD",
-              .optional = true, .gt = 0.0});
+              .optional = true,
+              .gt = 0.0});
   }
 };
 
@@ -60,11 +71,14 @@ double PeakDeviation(double value, double a, double b);
 // 1 inside, linearly to 0 at |deviation| = tolerance.
 double PeakScore(double deviation, double tolerance);
 
-RatingResult RatePeak(const Signal& response, const corridors::Corridor& corridor,
+RatingResult RatePeak(const Signal& response,
+                      const corridors::Corridor& corridor,
                       const PeakOptions& options);
-RatingResult RateXyPeak(const Curve& response, const corridors::XyBand& band,
+RatingResult RateXyPeak(const Curve& response,
+                        const corridors::XyBand& band,
                         const PeakOptions& options);
-RatingResult RatePeakAgainstSignal(const Signal& response, const Signal& reference,
+RatingResult RatePeakAgainstSignal(const Signal& response,
+                                   const Signal& reference,
                                    const PeakOptions& options);
 
 }  // namespace biofid::validation

@@ -84,8 +84,10 @@ class WindowedCorrelation {
 
 }  // namespace
 
-PhaseShift FindPhaseShift(std::span<const double> reference, std::span<const double> candidate,
-                          size_t max_shift, size_t min_length) {
+PhaseShift FindPhaseShift(std::span<const double> reference,
+                          std::span<const double> candidate,
+                          size_t max_shift,
+                          size_t min_length) {
   const size_t n = reference.size();
   assert(candidate.size() == n && n >= 2);
   const WindowedCorrelation rho(reference, candidate);

@@ -20,15 +20,17 @@
 namespace biofid::validation {
 
 struct PhaseShift {
-  size_t shift = 0;            // n_eps [samples], >= 0
-  size_t reference_start = 0;  // first sample of the shifted reference
-  size_t candidate_start = 0;  // first sample of the shifted candidate
-  size_t length = 0;           // samples in the shifted pair
+  size_t shift = 0;                   // n_eps [samples], >= 0
+  size_t reference_start = 0;         // first sample of the shifted reference
+  size_t candidate_start = 0;         // first sample of the shifted candidate
+  size_t length = 0;                  // samples in the shifted pair
   std::optional<double> correlation;  // rho at the chosen shift; empty when undefined
 };
 
 // reference and candidate have the same length N >= 2.
-PhaseShift FindPhaseShift(std::span<const double> reference, std::span<const double> candidate,
-                          size_t max_shift, size_t min_length);
+PhaseShift FindPhaseShift(std::span<const double> reference,
+                          std::span<const double> candidate,
+                          size_t max_shift,
+                          size_t min_length);
 
 }  // namespace biofid::validation

@@ -23,8 +23,9 @@ struct Iso18571MethodOptions {
   void Serialize(A* a) {
     iso.Serialize(a);
     arc.Serialize(a);
-    a->Visit("sd_factor", &sd_factor, {.doc = "specimen sets: band = mean -+ sd_factor SD",
-                                       .optional = true, .gt = 0.0});
+    a->Visit("sd_factor",
+             &sd_factor,
+             {.doc = "specimen sets: band = mean -+ sd_factor SD", .optional = true, .gt = 0.0});
   }
 };
 
@@ -32,8 +33,9 @@ struct ContainmentOptions {
   double sd_factor = 1.0;
   template <class A>
   void Serialize(A* a) {
-    a->Visit("sd_factor", &sd_factor, {.doc = "specimen sets: band = mean -+ sd_factor SD",
-                                       .optional = true, .gt = 0.0});
+    a->Visit("sd_factor",
+             &sd_factor,
+             {.doc = "specimen sets: band = mean -+ sd_factor SD", .optional = true, .gt = 0.0});
   }
 };
 
@@ -47,48 +49,65 @@ T Read(const std::string& method, const OptionMap& options, const std::string& o
 
 const char* ShapeName(const corridors::Corridor& c) {
   switch (c.shape.index()) {
-    case 0: return "time band";
-    case 1: return "x-y band";
-    case 2: return std::get<corridors::SpecimenSet>(c.shape).time_history ? "specimen set (time)"
-                                                                            : "specimen set (x-y)";
-    default: return "peak target";
+    case 0:
+      return "time band";
+    case 1:
+      return "x-y band";
+    case 2:
+      return std::get<corridors::SpecimenSet>(c.shape).time_history ? "specimen set (time)"
+                                                                    : "specimen set (x-y)";
+    default:
+      return "peak target";
   }
 }
 
-[[noreturn]] void Unsupported(const std::string& method, const std::string& what,
+[[noreturn]] void Unsupported(const std::string& method,
+                              const std::string& what,
                               const std::string& origin) {
-  ThrowInputError({.file = origin, .key = method, .value = what,
+  ThrowInputError({.file = origin,
+                   .key = method,
+                   .value = what,
                    .rule = fmt::format("rating method '{}' cannot rate against a {}", method, what),
                    .fix = "see docs/ratings.md for the corridor shapes each method rates"});
 }
 
-const Signal& NeedResponse(const RatingInput& in, const std::string& method,
+const Signal& NeedResponse(const RatingInput& in,
+                           const std::string& method,
                            const std::string& origin) {
   if (in.response == nullptr) {
-    ThrowInputError({.file = origin, .key = method,
+    ThrowInputError({.file = origin,
+                     .key = method,
                      .rule = "this corridor needs a time-history response, but none was given"});
   }
   return *in.response;
 }
 
-const Curve& NeedXy(const RatingInput& in, const corridors::Corridor& c, const std::string& method,
+const Curve& NeedXy(const RatingInput& in,
+                    const corridors::Corridor& c,
+                    const std::string& method,
                     const std::string& origin) {
   if (in.response_xy == nullptr) {
-    ThrowInputError({.file = origin, .key = method,
+    ThrowInputError({.file = origin,
+                     .key = method,
                      .rule = "an x-y band needs an x-y response (cross-plot), but none was given"});
   }
   const Curve& xy = *in.response_xy;
   if (!(xy.x_dimension == c.x_dimension) || !(xy.y_dimension == c.y_dimension)) {
     ThrowInputError(
-        {.file = origin, .key = "dimension",
+        {.file = origin,
+         .key = "dimension",
          .value = fmt::format("{} over {}", xy.y_dimension.Name(), xy.x_dimension.Name()),
-         .rule = fmt::format("mismatched units: corridor '{}' is {} over {}", c.id,
-                             c.y_dimension.Name(), c.x_dimension.Name())});
+         .rule = fmt::format("mismatched units: corridor '{}' is {} over {}",
+                             c.id,
+                             c.y_dimension.Name(),
+                             c.x_dimension.Name())});
   }
   return xy;
 }
 
-RatingResult RateWith(const std::string& method, const RatingInput& in, const OptionMap& options,
+RatingResult RateWith(const std::string& method,
+                      const RatingInput& in,
+                      const OptionMap& options,
                       const std::string& origin) {
   const corridors::Corridor* c = in.corridor;
   if (method == "iso18571") {
@@ -139,7 +158,8 @@ RatingResult RateWith(const std::string& method, const RatingInput& in, const Op
   }
   if (method == "peak") {
     const auto o = Read<PeakOptions>(method, options, origin);
-    if (in.reference) return RatePeakAgainstSignal(NeedResponse(in, method, origin), *in.reference, o);
+    if (in.reference)
+      return RatePeakAgainstSignal(NeedResponse(in, method, origin), *in.reference, o);
     if (const auto* b = std::get_if<corridors::XyBand>(&c->shape)) {
       return RateXyPeak(NeedXy(in, *c, method, origin), *b, o);
     }
@@ -169,7 +189,9 @@ void RequireKnown(const std::string& method, const std::string& origin) {
   const auto& m = RatingMethods();
   if (std::find(m.begin(), m.end(), method) != m.end()) return;
   const std::string guess = DidYouMean(method, m);
-  ThrowInputError({.file = origin, .key = "method", .value = method,
+  ThrowInputError({.file = origin,
+                   .key = "method",
+                   .value = method,
                    .rule = fmt::format("unknown rating method; known: {}", fmt::join(m, ", ")),
                    .fix = guess.empty() ? "" : fmt::format("did you mean '{}'?", guess)});
 }
@@ -177,16 +199,19 @@ void RequireKnown(const std::string& method, const std::string& origin) {
 }  // namespace
 
 const std::vector<std::string>& RatingMethods() {
-  static const std::vector<std::string> methods{"iso18571", "cora", "biorank", "peak",
-                                                "containment"};
+  static const std::vector<std::string> methods{
+      "iso18571", "cora", "biorank", "peak", "containment"};
   return methods;
 }
 
-RatingResult Rate(const std::string& method, const RatingInput& in, const OptionMap& options,
+RatingResult Rate(const std::string& method,
+                  const RatingInput& in,
+                  const OptionMap& options,
                   const std::string& origin) {
   RequireKnown(method, origin);
   if ((in.reference == nullptr) == (in.corridor == nullptr)) {
-    ThrowInputError({.file = origin, .key = method,
+    ThrowInputError({.file = origin,
+                     .key = method,
                      .rule = "give exactly one of a reference signal and a corridor"});
   }
   RatingResult r = RateWith(method, in, options, origin);
@@ -194,8 +219,10 @@ RatingResult Rate(const std::string& method, const RatingInput& in, const Option
   return r;
 }
 
-void CheckRatingOptions(const std::string& method, const OptionMap& options,
-                        const std::string& origin, Diagnostics* diag) {
+void CheckRatingOptions(const std::string& method,
+                        const OptionMap& options,
+                        const std::string& origin,
+                        Diagnostics* diag) {
   try {
     RequireKnown(method, origin);
   } catch (const InputError& e) {

@@ -37,12 +37,16 @@ struct RatingInput {
   const corridors::Corridor* corridor = nullptr;  // a corridor
 };
 
-RatingResult Rate(const std::string& method, const RatingInput& input, const OptionMap& options,
+RatingResult Rate(const std::string& method,
+                  const RatingInput& input,
+                  const OptionMap& options,
                   const std::string& origin = "");
 
 // Checks a method name and its options without rating (for lint); problems go to `diag`.
-void CheckRatingOptions(const std::string& method, const OptionMap& options,
-                        const std::string& origin, Diagnostics* diag);
+void CheckRatingOptions(const std::string& method,
+                        const OptionMap& options,
+                        const std::string& origin,
+                        Diagnostics* diag);
 
 // "iso18571", "cora", "biorank", "peak", "containment".
 const std::vector<std::string>& RatingMethods();

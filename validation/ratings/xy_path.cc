@@ -17,7 +17,8 @@ XyScale ScaleOf(const corridors::XyBand& band) {
   const corridors::Extent e = corridors::ExtentOf(band);
   const XyScale s{.x = e.x_max - e.x_min, .y = e.y_max - e.y_min};
   if (!(s.x > 0) || !(s.y > 0)) {
-    ThrowInputError({.file = band.lower.name, .key = "corridor",
+    ThrowInputError({.file = band.lower.name,
+                     .key = "corridor",
                      .value = fmt::format("width {} x height {}", s.x, s.y),
                      .rule = "an x-y corridor must have a non-zero width and height"});
   }
@@ -45,9 +46,11 @@ std::pair<size_t, size_t> RatedPart(const Curve& response, const corridors::XyBa
     }
   }
   if (first >= n) return {1, 0};
-  const double width = std::max({band.lower.x.back(), band.upper.x.back(),
+  const double width = std::max({band.lower.x.back(),
+                                 band.upper.x.back(),
                                  *std::max_element(band.lower.x.begin(), band.lower.x.end()),
-                                 *std::max_element(band.upper.x.begin(), band.upper.x.end())}) - x_start;
+                                 *std::max_element(band.upper.x.begin(), band.upper.x.end())}) -
+                       x_start;
   if (EndsOnLoading(band.lower, width) && EndsOnLoading(band.upper, width)) {
     // a loading corridor rates the response's loading: up to its largest deflection
     last = first;
@@ -70,8 +73,8 @@ std::pair<size_t, size_t> RatedPart(const Curve& response, const corridors::XyBa
 Curve ResampleByArcLength(const Curve& c, size_t first, size_t last, size_t n, const XyScale& s) {
   std::vector<double> arc(last - first + 1, 0.0);
   for (size_t i = first + 1; i <= last; ++i) {
-    arc[i - first] = arc[i - first - 1] +
-                     std::hypot((c.x[i] - c.x[i - 1]) / s.x, (c.y[i] - c.y[i - 1]) / s.y);
+    arc[i - first] =
+        arc[i - first - 1] + std::hypot((c.x[i] - c.x[i - 1]) / s.x, (c.y[i] - c.y[i - 1]) / s.y);
   }
   Curve out{.name = c.name, .x_dimension = c.x_dimension, .y_dimension = c.y_dimension};
   out.x.resize(n);
@@ -94,7 +97,9 @@ Curve ResampleByArcLength(const Curve& c, size_t first, size_t last, size_t n, c
   return out;
 }
 
-double DistanceOutside(const std::vector<std::pair<double, double>>& polygon, double x, double y,
+double DistanceOutside(const std::vector<std::pair<double, double>>& polygon,
+                       double x,
+                       double y,
                        const XyScale& s) {
   if (corridors::InsidePolygon(polygon, x, y)) return 0.0;
   double best = HUGE_VAL;
@@ -105,7 +110,8 @@ double DistanceOutside(const std::vector<std::pair<double, double>>& polygon, do
     const double px = x / s.x, py = y / s.y;
     const double dx = bx - ax, dy = by - ay;
     const double len2 = dx * dx + dy * dy;
-    const double t = len2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+    const double t =
+        len2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / len2, 0.0, 1.0) : 0.0;
     best = std::min(best, std::hypot(px - ax - t * dx, py - ay - t * dy));
   }
   return best;

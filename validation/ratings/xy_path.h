@@ -39,7 +39,9 @@ std::pair<size_t, size_t> RatedPart(const Curve& response, const corridors::XyBa
 Curve ResampleByArcLength(const Curve& c, size_t first, size_t last, size_t n, const XyScale& s);
 
 // Normalised distance from (x, y) to the polygon's boundary, 0 when inside.
-double DistanceOutside(const std::vector<std::pair<double, double>>& polygon, double x, double y,
+double DistanceOutside(const std::vector<std::pair<double, double>>& polygon,
+                       double x,
+                       double y,
                        const XyScale& s);
 
 }  // namespace biofid::validation

@@ -18,10 +18,10 @@ namespace biofid::validation {
 struct ChannelResult {
   std::string name;
   Dimension dimension;
-  std::string unit;         // display unit from the catalog
+  std::string unit;  // display unit from the catalog
   std::string description;
-  Signal response;          // processed response, SI
-  Peak peak;                // of the processed response (largest magnitude)
+  Signal response;  // processed response, SI
+  Peak peak;        // of the processed response (largest magnitude)
 };
 
 struct RatingOutcome {
@@ -36,9 +36,9 @@ struct CorridorResult {
   std::string x;  // channel or "time"
   std::string y;
   std::string description;
-  std::optional<corridors::Corridor> corridor;  // absent: no data
+  std::optional<corridors::Corridor> corridor;      // absent: no data
   std::optional<corridors::SpecimenSet> specimens;  // what a constructed band was built from
-  std::string construction;                          // how it was built; empty: as published
+  std::string construction;                         // how it was built; empty: as published
   std::string unavailable;
   std::optional<corridors::Provenance> provenance;
   std::string data_file;
@@ -48,13 +48,13 @@ struct CorridorResult {
 // as the report shows it. Values are in `unit`, the criterion's conventional unit ("" for a
 // dimensionless one such as HIC15), not SI, because criteria and their limits are published so.
 struct InjuryCriterionResult {
-  std::string name;              // e.g. "HIC15", "VCmax", "RTI"
-  double value = 0;              // in `unit`
-  std::string unit;              // e.g. "m/s", "kN"; empty: dimensionless
-  std::optional<double> limit;   // injury assessment reference value, in `unit`
-  std::optional<double> risk;    // probability in [0, 1] of the injury named by `risk_of`
-  std::string risk_of;           // e.g. "AIS3+ thorax"
-  std::string source;            // the criterion's and the risk curve's citation
+  std::string name;             // e.g. "HIC15", "VCmax", "RTI"
+  double value = 0;             // in `unit`
+  std::string unit;             // e.g. "m/s", "kN"; empty: dimensionless
+  std::optional<double> limit;  // injury assessment reference value, in `unit`
+  std::optional<double> risk;   // probability in [0, 1] of the injury named by `risk_of`
+  std::string risk_of;          // e.g. "AIS3+ thorax"
+  std::string source;           // the criterion's and the risk curve's citation
 };
 
 // A study sweep: one response summary (e.g. peak force) against a varied condition (e.g.
@@ -70,9 +70,9 @@ struct SweepPoint {
 struct SweepResult {
   std::string id;
   std::string description;
-  std::string x_name, y_name;         // e.g. "impact speed", "peak impactor force"
+  std::string x_name, y_name;  // e.g. "impact speed", "peak impactor force"
   Dimension x_dimension, y_dimension;
-  std::string x_unit, y_unit;         // display units, e.g. "m/s", "kN"
+  std::string x_unit, y_unit;  // display units, e.g. "m/s", "kN"
   std::vector<SweepPoint> points;
 };
 
@@ -87,7 +87,7 @@ struct CaseResult {
   std::string subject_type;  // PMHS or volunteer
   std::string file;
   Citation citation;
-  std::string setup;         // one-paragraph description of setup and loading
+  std::string setup;  // one-paragraph description of setup and loading
   std::string model_part;
   std::string model_state;
   std::string notes;

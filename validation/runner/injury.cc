@@ -47,8 +47,13 @@ double Option(const InjurySpec& spec, const std::string& name, double fallback) 
 }
 
 InjuryCriterionResult Flatten(const injury::CriterionResult& c) {
-  InjuryCriterionResult r{.name = c.criterion, .value = c.value, .unit = c.unit == "1" ? "" : c.unit,
-                          .limit = {}, .risk = {}, .risk_of = {}, .source = c.source};
+  InjuryCriterionResult r{.name = c.criterion,
+                          .value = c.value,
+                          .unit = c.unit == "1" ? "" : c.unit,
+                          .limit = {},
+                          .risk = {},
+                          .risk_of = {},
+                          .source = c.source};
   if (!c.limits.empty()) {
     r.limit = c.limits.front().value;
     r.source += fmt::format("; limit: {} ({})", c.limits.front().name, c.limits.front().source);
@@ -63,46 +68,55 @@ InjuryCriterionResult Flatten(const injury::CriterionResult& c) {
 
 }  // namespace
 
-void CheckInjuryCriterion(const InjurySpec& spec, const std::vector<Dimension>& dims, Diagnostics* diag) {
+void CheckInjuryCriterion(const InjurySpec& spec,
+                          const std::vector<Dimension>& dims,
+                          Diagnostics* diag) {
   const auto sig = Signatures().find(spec.criterion);
   if (sig == Signatures().end()) return;  // the schema's enum reports it
   const auto& want = sig->second;
   if (dims.size() != want.size()) {
-    diag->Add({.key = "channels", .value = fmt::format("{} channels", dims.size()),
+    diag->Add({.key = "channels",
+               .value = fmt::format("{} channels", dims.size()),
                .rule = fmt::format("{} takes {} channel(s)", spec.criterion, want.size())});
     return;
   }
   for (size_t i = 0; i < want.size(); ++i) {
     if (!(dims[i] == want[i])) {
-      diag->Add({.key = fmt::format("channels[{}]", i), .value = spec.channels[i],
-                 .rule = fmt::format("{} needs a {} here, the channel is a {}", spec.criterion,
-                                     want[i].Name(), dims[i].Name())});
+      diag->Add({.key = fmt::format("channels[{}]", i),
+                 .value = spec.channels[i],
+                 .rule = fmt::format("{} needs a {} here, the channel is a {}",
+                                     spec.criterion,
+                                     want[i].Name(),
+                                     dims[i].Name())});
     }
   }
   const auto options = OptionDimensions().find(spec.criterion);
   for (const auto& [name, value] : spec.options) {
     if (options == OptionDimensions().end() || !options->second.count(name)) {
-      diag->Add({.key = "options." + name, .value = value,
+      diag->Add({.key = "options." + name,
+                 .value = value,
                  .rule = fmt::format("{} has no option '{}'", spec.criterion, name)});
       continue;
     }
     const Quantity q = ParseQuantity(value, options->second.at(name));
     if (!q.ok() || !(q.si > 0)) {
-      diag->Add({.key = "options." + name, .value = value,
-                 .rule = q.ok() ? "must be > 0" : q.error});
+      diag->Add(
+          {.key = "options." + name, .value = value, .rule = q.ok() ? "must be > 0" : q.error});
     }
   }
 }
 
-std::vector<InjuryCriterionResult> ComputeInjuryCriterion(const InjurySpec& spec,
-                                                          const std::vector<ChannelResult>& channels) {
+std::vector<InjuryCriterionResult> ComputeInjuryCriterion(
+    const InjurySpec& spec, const std::vector<ChannelResult>& channels) {
   std::vector<const Signal*> s;
   for (const auto& name : spec.channels) {
-    const auto it = std::find_if(channels.begin(), channels.end(),
-                                 [&](const ChannelResult& c) { return c.name == name; });
+    const auto it = std::find_if(
+        channels.begin(), channels.end(), [&](const ChannelResult& c) { return c.name == name; });
     if (it == channels.end()) {
-      throw std::logic_error(fmt::format("injury criterion '{}' names channel '{}' the case did not record",
-                                         spec.criterion, name));
+      throw std::logic_error(
+          fmt::format("injury criterion '{}' names channel '{}' the case did not record",
+                      spec.criterion,
+                      name));
     }
     s.push_back(&it->response);
   }
@@ -114,8 +128,10 @@ std::vector<InjuryCriterionResult> ComputeInjuryCriterion(const InjurySpec& spec
   if (c == "chest_deflection") return {Flatten(injury::CalcChestDeflection(*s[0]))};
   if (c == "vc") {
     const injury::VcOptions defaults;
-    return {Flatten(injury::CalcViscousCriterion(
-        *s[0], {.scale = Option(spec, "scale", defaults.scale), .depth = Option(spec, "depth", defaults.depth)}))};
+    return {
+        Flatten(injury::CalcViscousCriterion(*s[0],
+                                             {.scale = Option(spec, "scale", defaults.scale),
+                                              .depth = Option(spec, "depth", defaults.depth)}))};
   }
   if (c == "nij") return {Flatten(injury::CalcNij(*s[0], *s[1]))};
   if (c == "neck_elongation") return {Flatten(injury::CalcNeckElongation(*s[0]))};

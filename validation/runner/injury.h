@@ -24,11 +24,12 @@
 namespace biofid::validation {
 
 // Lint: channel count and dimensions, options. Keys in diagnostics are relative to the entry.
-void CheckInjuryCriterion(const InjurySpec& spec, const std::vector<Dimension>& channel_dimensions,
+void CheckInjuryCriterion(const InjurySpec& spec,
+                          const std::vector<Dimension>& channel_dimensions,
                           Diagnostics* diag);
 
 // One or more results (knee gives shear and bending).
-std::vector<InjuryCriterionResult> ComputeInjuryCriterion(const InjurySpec& spec,
-                                                          const std::vector<ChannelResult>& channels);
+std::vector<InjuryCriterionResult> ComputeInjuryCriterion(
+    const InjurySpec& spec, const std::vector<ChannelResult>& channels);
 
 }  // namespace biofid::validation

@@ -11,7 +11,9 @@
 namespace biofid::validation {
 
 template <class T>
-ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s, const Processing& spec, ProcessingLog* log) {
+ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s,
+                                     const Processing& spec,
+                                     ProcessingLog* log) {
   if (s.time.empty()) return s;
   if (spec.sample_interval) {
     const double dt = *spec.sample_interval;
@@ -21,8 +23,10 @@ ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s, const Processing& spe
     for (size_t i = 0; i < n; ++i) grid[i] = t0 + static_cast<double>(i) * dt;
     s.value = InterpolateLinearOnGrid(s.time, s.value, grid);
     s.time = std::move(grid);
-    AppendStep(log, {"resample", fmt::format("linear interpolation onto a {:g} ms grid", dt * 1e3),
-                     fmt::format("sample_interval_s={:.17g}", dt)});
+    AppendStep(log,
+               {"resample",
+                fmt::format("linear interpolation onto a {:g} ms grid", dt * 1e3),
+                fmt::format("sample_interval_s={:.17g}", dt)});
   }
   if (spec.interval && (spec.interval->start || spec.interval->end)) {
     const double a = spec.interval->start.value_or(s.time.front());
@@ -35,16 +39,20 @@ ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s, const Processing& spe
       }
     }
     s = std::move(w);
-    AppendStep(log, {"window", fmt::format("evaluation interval {:g} ms to {:g} ms", a * 1e3, b * 1e3),
-                     fmt::format("start_s={:.17g}\nend_s={:.17g}", a, b)});
+    AppendStep(log,
+               {"window",
+                fmt::format("evaluation interval {:g} ms to {:g} ms", a * 1e3, b * 1e3),
+                fmt::format("start_s={:.17g}\nend_s={:.17g}", a, b)});
   }
   return s;
 }
 
-template ProcessedSignal<double> ResampleAndWindow<double>(ProcessedSignal<double>, const Processing&,
+template ProcessedSignal<double> ResampleAndWindow<double>(ProcessedSignal<double>,
+                                                           const Processing&,
                                                            ProcessingLog*);
 template ProcessedSignal<solver::Jet> ResampleAndWindow<solver::Jet>(ProcessedSignal<solver::Jet>,
-                                                                     const Processing&, ProcessingLog*);
+                                                                     const Processing&,
+                                                                     ProcessingLog*);
 
 Signal ProcessChannel(const Signal& raw, const Processing& spec, ProcessingLog* log) {
   Signal s = raw;
@@ -55,7 +63,8 @@ Signal ProcessChannel(const Signal& raw, const Processing& spec, ProcessingLog* 
     filter.pad_duration = spec.pad_duration;
     s = ApplyCfc(s, filter, log);
   }
-  ProcessedSignal<double> p = ResampleAndWindow<double>({std::move(s.time), std::move(s.value)}, spec, log);
+  ProcessedSignal<double> p =
+      ResampleAndWindow<double>({std::move(s.time), std::move(s.value)}, spec, log);
   s.time = std::move(p.time);
   s.value = std::move(p.value);
   return s;

@@ -30,12 +30,15 @@ struct ProcessedSignal {
 // Resampling onto t_k = t_0 + k dt (k while t_k <= t_end + 1e-9 dt; end values held), then the
 // window [start - 1e-12 s, end + 1e-12 s]; steps appended to `log` when it is not null.
 template <class T>
-ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s, const Processing& spec, ProcessingLog* log);
+ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s,
+                                     const Processing& spec,
+                                     ProcessingLog* log);
 
-extern template ProcessedSignal<double> ResampleAndWindow<double>(ProcessedSignal<double>, const Processing&,
+extern template ProcessedSignal<double> ResampleAndWindow<double>(ProcessedSignal<double>,
+                                                                  const Processing&,
                                                                   ProcessingLog*);
-extern template ProcessedSignal<solver::Jet> ResampleAndWindow<solver::Jet>(ProcessedSignal<solver::Jet>,
-                                                                            const Processing&, ProcessingLog*);
+extern template ProcessedSignal<solver::Jet> ResampleAndWindow<solver::Jet>(
+    ProcessedSignal<solver::Jet>, const Processing&, ProcessingLog*);
 
 // The whole chain on a double response.
 Signal ProcessChannel(const Signal& raw, const Processing& spec, ProcessingLog* log);

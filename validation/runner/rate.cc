@@ -35,19 +35,29 @@ bool Rates(const std::string& method, const std::string& kind, bool time_history
 
 }  // namespace
 
-void CheckRating(const RatingSpec& spec, const std::string& kind, bool time_history,
-                 const std::string& origin, Diagnostics* diag) {
+void CheckRating(const RatingSpec& spec,
+                 const std::string& kind,
+                 bool time_history,
+                 const std::string& origin,
+                 Diagnostics* diag) {
   if (!Rates(spec.method, kind, time_history)) {
-    diag->Add({.file = origin, .key = "method", .value = spec.method,
-               .rule = fmt::format("cannot rate corridors of kind '{}'{}", kind, time_history ? "" : " (x-y)"),
-               .fix = kind == "specimens" ? "give the specimen corridor `construct: {method: arcgen}` to build a band"
-                                          : "see docs/ratings.md for the shapes each method rates"});
+    diag->Add(
+        {.file = origin,
+         .key = "method",
+         .value = spec.method,
+         .rule = fmt::format(
+             "cannot rate corridors of kind '{}'{}", kind, time_history ? "" : " (x-y)"),
+         .fix = kind == "specimens"
+                    ? "give the specimen corridor `construct: {method: arcgen}` to build a band"
+                    : "see docs/ratings.md for the shapes each method rates"});
   }
   CheckRatingOptions(spec.method, spec.options, origin, diag);
 }
 
-RatingOutcome RateOne(const RatingSpec& spec, const CorridorResult& corridor,
-                      const std::vector<ChannelResult>& channels, const std::string& origin) {
+RatingOutcome RateOne(const RatingSpec& spec,
+                      const CorridorResult& corridor,
+                      const std::vector<ChannelResult>& channels,
+                      const std::string& origin) {
   RatingOutcome out{.spec = spec, .result = {}, .not_rated = {}};
   if (!corridor.corridor) {
     out.not_rated = corridor.unavailable;
@@ -56,9 +66,12 @@ RatingOutcome RateOne(const RatingSpec& spec, const CorridorResult& corridor,
   const ChannelResult* y = Find(channels, corridor.y);
   const ChannelResult* x = corridor.x == "time" ? nullptr : Find(channels, corridor.x);
   if (y == nullptr || (corridor.x != "time" && x == nullptr)) {
-    throw std::logic_error(fmt::format("corridor '{}' names a channel the case did not record", corridor.id));
+    throw std::logic_error(
+        fmt::format("corridor '{}' names a channel the case did not record", corridor.id));
   }
-  RatingInput input{.response = nullptr, .response_xy = nullptr, .reference = nullptr,
+  RatingInput input{.response = nullptr,
+                    .response_xy = nullptr,
+                    .reference = nullptr,
                     .corridor = &*corridor.corridor};
   Curve xy;
   if (x != nullptr) {

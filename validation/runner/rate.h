@@ -12,12 +12,17 @@
 namespace biofid::validation {
 
 // Rates; an InputError from the method (e.g. a response too short for it) propagates.
-RatingOutcome RateOne(const RatingSpec& spec, const CorridorResult& corridor,
-                      const std::vector<ChannelResult>& channels, const std::string& origin);
+RatingOutcome RateOne(const RatingSpec& spec,
+                      const CorridorResult& corridor,
+                      const std::vector<ChannelResult>& channels,
+                      const std::string& origin);
 
 // Lint: whether `method` can rate a corridor of `kind` ("time_band", "xy_band", "specimens",
 // "peak"; `time_history` says whether its x is time), and whether its options are valid.
-void CheckRating(const RatingSpec& spec, const std::string& kind, bool time_history,
-                 const std::string& origin, Diagnostics* diag);
+void CheckRating(const RatingSpec& spec,
+                 const std::string& kind,
+                 bool time_history,
+                 const std::string& origin,
+                 Diagnostics* diag);
 
 }  // namespace biofid::validation

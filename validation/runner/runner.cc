@@ -40,9 +40,15 @@ CaseResult Describe(const LoadedTestCase& test) {
   r.gate = s.gate;
   for (const auto& spec : s.corridors) {
     const LoadedCorridor* c = test.FindCorridor(spec.id);
-    CorridorResult cr{.id = spec.id, .kind = spec.kind, .x = spec.x, .y = spec.y,
-                      .description = spec.description, .corridor = {}, .unavailable = {},
-                      .provenance = {}, .data_file = {}};
+    CorridorResult cr{.id = spec.id,
+                      .kind = spec.kind,
+                      .x = spec.x,
+                      .y = spec.y,
+                      .description = spec.description,
+                      .corridor = {},
+                      .unavailable = {},
+                      .provenance = {},
+                      .data_file = {}};
     if (c) {
       cr.kind = c->kind;
       cr.specimens = c->specimens;
@@ -61,10 +67,14 @@ CaseResult Describe(const LoadedTestCase& test) {
 
 const char* StatusName(CaseStatus s) {
   switch (s) {
-    case CaseStatus::kPassed: return "passed";
-    case CaseStatus::kFailed: return "failed";
-    case CaseStatus::kNotRated: return "not_rated";
-    case CaseStatus::kErrored: return "errored";
+    case CaseStatus::kPassed:
+      return "passed";
+    case CaseStatus::kFailed:
+      return "failed";
+    case CaseStatus::kNotRated:
+      return "not_rated";
+    case CaseStatus::kErrored:
+      return "errored";
   }
   return "unknown";
 }
@@ -106,25 +116,29 @@ void Conclude(CaseResult* r) {
   r->status = *r->score >= r->gate.threshold ? CaseStatus::kPassed : CaseStatus::kFailed;
 }
 
-std::map<std::string, std::vector<double>> Runner::ResolveParameters(const RunOptions& options) const {
+std::map<std::string, std::vector<double>> Runner::ResolveParameters(
+    const RunOptions& options) const {
   std::map<std::string, std::vector<double>> out;
   for (const auto& [name, model] : catalog_.body_models) {
     auto p = model->parameters.MakeDefaults();
     if (options.parameter_set && options.parameter_set->body_model == name) {
-      solver::ApplyParameterSet(model->parameters, *options.parameter_set, options.parameter_set_file, &p);
+      solver::ApplyParameterSet(
+          model->parameters, *options.parameter_set, options.parameter_set_file, &p);
     }
     for (const auto& a : options.assignments) solver::ApplyAssignment(model->parameters, a, &p);
     out[name] = std::move(p);
   }
   if (options.parameter_set && !out.count(options.parameter_set->body_model)) {
-    ThrowInputError({.file = options.parameter_set_file, .key = "body_model",
+    ThrowInputError({.file = options.parameter_set_file,
+                     .key = "body_model",
                      .value = options.parameter_set->body_model,
                      .rule = "no test of the catalog uses this body model"});
   }
   return out;
 }
 
-CaseResult Runner::RunCase(const LoadedTestCase& test, const std::vector<double>& parameters) const {
+CaseResult Runner::RunCase(const LoadedTestCase& test,
+                           const std::vector<double>& parameters) const {
   const auto start = Clock::now();
   CaseResult r = Describe(test);
   Diagnostics diag;
@@ -147,10 +161,13 @@ CaseResult Runner::RunCase(const LoadedTestCase& test, const std::vector<double>
     for (size_t i = 0; i < test.spec.channels.size(); ++i) {
       const Channel& c = test.spec.channels[i];
       const Signal raw = solver::ToSignal(trace, c.name);
-      ChannelResult cr{.name = c.name, .dimension = raw.dimension, .unit = c.unit,
-                       .description = c.description,
-                       .response = ProcessChannel(raw, test.spec.processing, i == 0 ? &r.processing : nullptr),
-                       .peak = {}};
+      ChannelResult cr{
+          .name = c.name,
+          .dimension = raw.dimension,
+          .unit = c.unit,
+          .description = c.description,
+          .response = ProcessChannel(raw, test.spec.processing, i == 0 ? &r.processing : nullptr),
+          .peak = {}};
       if (const std::string why = CheckSignal(cr.response); !why.empty()) {
         throw std::runtime_error(fmt::format("channel '{}' after processing: {}", c.name, why));
       }
@@ -158,12 +175,14 @@ CaseResult Runner::RunCase(const LoadedTestCase& test, const std::vector<double>
       r.channels.push_back(std::move(cr));
     }
     for (const auto& spec : test.spec.ratings) {
-      const auto c = std::find_if(r.corridors.begin(), r.corridors.end(),
+      const auto c = std::find_if(r.corridors.begin(),
+                                  r.corridors.end(),
                                   [&](const CorridorResult& k) { return k.id == spec.corridor; });
       r.ratings.push_back(RateOne(spec, *c, r.channels, test.spec.file));
     }
     for (const auto& spec : test.spec.injury_criteria) {
-      for (auto& criterion : ComputeInjuryCriterion(spec, r.channels)) r.injury_criteria.push_back(std::move(criterion));
+      for (auto& criterion : ComputeInjuryCriterion(spec, r.channels))
+        r.injury_criteria.push_back(std::move(criterion));
     }
   } catch (const std::exception& e) {
     r.status = CaseStatus::kErrored;
@@ -183,7 +202,8 @@ RunOutcome Runner::Run(const RunOptions& options) const {
   out.parameter_set = options.parameter_set ? options.parameter_set->name : "defaults";
   std::string canonical;
   for (const auto& [name, p] : out.parameters) {
-    canonical += "[" + name + "]\n" + solver::CanonicalText(catalog_.body_models.at(name)->parameters, p);
+    canonical +=
+        "[" + name + "]\n" + solver::CanonicalText(catalog_.body_models.at(name)->parameters, p);
   }
   out.parameter_hash = HashHex(canonical);
 
@@ -217,11 +237,13 @@ RunOutcome Runner::Run(const RunOptions& options) const {
       out.cases[i] = std::move(r);
       --running;
       ++done;
-      if (out.cases[i].status == CaseStatus::kErrored || out.cases[i].status == CaseStatus::kFailed) ++failed;
+      if (out.cases[i].status == CaseStatus::kErrored || out.cases[i].status == CaseStatus::kFailed)
+        ++failed;
       report({.kind = ProgressEvent::kFinished, .id = t.spec.id, .result = &out.cases[i]});
     }
   };
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, total));
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker);

@@ -31,11 +31,11 @@ struct ProgressEvent {
 };
 
 struct RunOptions {
-  std::string only;                              // glob on test ids; empty: all
+  std::string only;  // glob on test ids; empty: all
   std::optional<solver::ParameterSet> parameter_set;
-  std::string parameter_set_file;                // for messages and results
-  std::vector<std::string> assignments;          // "path=value unit" overrides
-  int threads = 0;                               // 0: hardware concurrency
+  std::string parameter_set_file;                      // for messages and results
+  std::vector<std::string> assignments;                // "path=value unit" overrides
+  int threads = 0;                                     // 0: hardware concurrency
   std::function<void(const ProgressEvent&)> progress;  // called from worker threads, serialised
 };
 
@@ -44,7 +44,7 @@ struct RunOutcome {
   std::string parameter_hash;     // hash of every parameter value used
   std::string parameter_set;      // name of the parameter set, or "defaults"
   std::map<std::string, std::vector<double>> parameters;  // per body model, SI
-  double wall_time = 0;           // s
+  double wall_time = 0;                                   // s
 };
 
 class Runner {

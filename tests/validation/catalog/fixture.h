@@ -49,9 +49,11 @@ gate:
   threshold: 0.5
 )";
 
-inline const char* kValidData = "low;low;up;up\nX;Y;X;Y\n0;0;0;500\n40;1000;40;3000\n70;1500;90;3500\n";
+inline const char* kValidData =
+    "low;low;up;up\nX;Y;X;Y\n0;0;0;500\n40;1000;40;3000\n70;1500;90;3500\n";
 
-inline const char* kValidProvenance = R"(original: test fixture written by the test itself, not experimental data
+inline const char* kValidProvenance =
+    R"(original: test fixture written by the test itself, not experimental data
 source: {by: the test}
 licence: none (fixture)
 copied_from: nowhere (fixture)

@@ -163,8 +163,7 @@ TEST_CASE("a bending setup the part cannot run is refused with the test file and
 // and carries no Newmark acceleration of its own, so its force stays bounded (it grew to about
 // -1.7e8 N after 1.5 ms at 6 m/s on this elastic beam before solver/beam.cc imposed the node's
 // velocity).
-TEST_CASE("dynamic displacement control keeps the load-node force bounded",
-          "[bending]") {
+TEST_CASE("dynamic displacement control keeps the load-node force bounded", "[bending]") {
   const solver::Model m = solver::LoadModelFromString(R"(
 name: dynamic_beam
 beam:

@@ -46,8 +46,10 @@ Corridor TimeBandAround(const Signal& mean, double half_width, bool with_mean) {
   corridors::TimeBand b{.lower = AsCurve(mean, -half_width, "lower"),
                         .upper = AsCurve(mean, half_width, "upper")};
   if (with_mean) b.mean = AsCurve(mean, 0, "mean");
-  return Corridor{.id = "force", .x_dimension = Dimension::Time(),
-                  .y_dimension = Dimension::Force(), .shape = b};
+  return Corridor{.id = "force",
+                  .x_dimension = Dimension::Time(),
+                  .y_dimension = Dimension::Force(),
+                  .shape = b};
 }
 
 double Sub(const RatingResult& r, const std::string& name) {
@@ -90,7 +92,9 @@ TEST_CASE("containment is the fraction of the time inside the band") {
     r.value.push_back(r.time.back() <= 0.04 + 1e-12 ? 0.5 : 2.0);
   }
   Curve lo{.name = "lo", .x = {0, 0.1}, .y = {0, 0}}, hi{.name = "hi", .x = {0, 0.1}, .y = {1, 1}};
-  const Corridor c{.id = "c", .x_dimension = Dimension::Time(), .y_dimension = Dimension::Force(),
+  const Corridor c{.id = "c",
+                   .x_dimension = Dimension::Time(),
+                   .y_dimension = Dimension::Force(),
                    .shape = corridors::TimeBand{.lower = lo, .upper = hi}};
   const RatingResult k = Rate("containment", {.response = &r, .corridor = &c}, {});
   // samples 0..400 inside: trapezoid weights give 400.5 of 1000 intervals
@@ -100,8 +104,8 @@ TEST_CASE("containment is the fraction of the time inside the band") {
 TEST_CASE("specimen sets become mean -+ SD; BioRank counts the distance in SDs") {
   corridors::SpecimenSet set{.time_history = true};
   for (double s : {0.9, 1.0, 1.1}) set.curves.push_back(AsCurve(Pulse(s, 0), 0, "pmhs"));
-  const Corridor c{.id = "c", .x_dimension = Dimension::Time(), .y_dimension = Dimension::Force(),
-                   .shape = set};
+  const Corridor c{
+      .id = "c", .x_dimension = Dimension::Time(), .y_dimension = Dimension::Force(), .shape = set};
   // SD of {0.9, 1, 1.1} = 0.1, so the band is 0.9..1.1 times the pulse: the mean scores B = 0
   const Signal mean = Pulse(1.0, 0);
   const RatingResult b0 = Rate("biorank", {.response = &mean, .corridor = &c}, {});
@@ -140,14 +144,19 @@ TEST_CASE("peak: within X % of the corridor, defined by the nearer bound") {
   CHECK(Sub(r, "within_tolerance") == 1.0);
   CHECK(Sub(r, "peak_time") == 1.0);
   CHECK_THAT(r.score, WithinAbs(0.75, 1e-9));
-  const RatingResult strict = Rate("peak", {.response = &above, .corridor = &c},
-                                   {{"tolerance", "5 %"}, {"rate_time", "false"}});
+  const RatingResult strict = Rate(
+      "peak", {.response = &above, .corridor = &c}, {{"tolerance", "5 %"}, {"rate_time", "false"}});
   CHECK(Sub(strict, "within_tolerance") == 0.0);
   CHECK(strict.score == 0.0);
   // a peak target with a time
-  const Corridor t{.id = "p", .x_dimension = Dimension::Time(), .y_dimension = Dimension::Force(),
-                   .shape = corridors::PeakTarget{.dimension = Dimension::Force(), .mean = 3000,
-                                                  .sd = 200, .time_mean = 0.025, .time_sd = 0.002}};
+  const Corridor t{.id = "p",
+                   .x_dimension = Dimension::Time(),
+                   .y_dimension = Dimension::Force(),
+                   .shape = corridors::PeakTarget{.dimension = Dimension::Force(),
+                                                  .mean = 3000,
+                                                  .sd = 200,
+                                                  .time_mean = 0.025,
+                                                  .time_sd = 0.002}};
   const Signal ok = Pulse(1.05, 0);
   const RatingResult p = Rate("peak", {.response = &ok, .corridor = &t}, {});
   CHECK(p.score == 1.0);
@@ -168,8 +177,10 @@ TEST_CASE("x-y bands: containment and ISO/TS 18571 along arc length") {
     mid.x.push_back(x), mid.y.push_back(y);
   };
   for (int i = 0; i <= 50; ++i) add(0.001 * i, 5000 * std::pow(i / 50.0, 1.5));
-  const Corridor c{.id = "fd", .x_dimension = Dimension::Length(),
-                   .y_dimension = Dimension::Force(), .shape = corridors::XyBand{.lower = lo, .upper = hi}};
+  const Corridor c{.id = "fd",
+                   .x_dimension = Dimension::Length(),
+                   .y_dimension = Dimension::Force(),
+                   .shape = corridors::XyBand{.lower = lo, .upper = hi}};
   CHECK(Rate("containment", {.response_xy = &mid, .corridor = &c}, {}).score == 1.0);
   const RatingResult iso = Rate("iso18571", {.response_xy = &mid, .corridor = &c}, {});
   CHECK(Sub(iso, "Z") == 1.0);
@@ -200,7 +211,8 @@ TEST_CASE("x-y bands: containment and ISO/TS 18571 along arc length") {
   for (int i = 29; i >= 0; --i) unloading.x.push_back(0.001 * i), unloading.y.push_back(0.0);
   CHECK(Rate("containment", {.response_xy = &unloading, .corridor = &c}, {}).score == 1.0);
   Curve overshoot = mid;
-  for (int i = 51; i <= 60; ++i) overshoot.x.push_back(0.001 * i), overshoot.y.push_back(5000 * std::pow(i / 50.0, 1.5));
+  for (int i = 51; i <= 60; ++i)
+    overshoot.x.push_back(0.001 * i), overshoot.y.push_back(5000 * std::pow(i / 50.0, 1.5));
   CHECK(Rate("containment", {.response_xy = &overshoot, .corridor = &c}, {}).score < 0.95);
   // wrong units
   Curve angle = mid;
@@ -244,7 +256,8 @@ TEST_CASE("the dispatcher names the method, the option and the shape it cannot r
                     Contains("did you mean 'iso18571'"));
   CHECK_THROWS_WITH(Rate("iso18571", {.response = &t, .corridor = &c}, {{"kz", "2"}}),
                     Contains("unknown option"));
-  const Corridor target{.id = "p", .x_dimension = Dimension::Time(),
+  const Corridor target{.id = "p",
+                        .x_dimension = Dimension::Time(),
                         .y_dimension = Dimension::Force(),
                         .shape = corridors::PeakTarget{.dimension = Dimension::Force(), .mean = 1}};
   CHECK_THROWS_WITH(Rate("biorank", {.response = &t, .corridor = &target}, {}),

@@ -63,9 +63,12 @@ WarpedSums NaiveDtw(const std::vector<double>& x, const std::vector<double>& y, 
     if (i > 0 && at(i - 1, j) < best) best = at(i - 1, j), step = 0;
     if (j > 0 && at(i, j - 1) < best) best = at(i, j - 1), step = 1;
     if (i > 0 && j > 0 && at(i - 1, j - 1) < best) best = at(i - 1, j - 1), step = 2;
-    if (step == 0) --i;
-    else if (step == 1) --j;
-    else --i, --j;
+    if (step == 0)
+      --i;
+    else if (step == 1)
+      --j;
+    else
+      --i, --j;
   }
   return s;
 }
@@ -114,8 +117,8 @@ TEST_CASE("the strided dot product does not depend on the vector width") {
   for (size_t n : {0u, 1u, 7u, 8u, 9u, 1003u}) {
     double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     for (size_t i = 0; i < n; ++i) lane[i % 8] += a[i] * b[i];
-    const double expected = ((lane[0] + lane[1]) + (lane[2] + lane[3])) +
-                            ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+    const double expected =
+        ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
     CHECK(kernels::StridedDot(a.data(), b.data(), n) == expected);
   }
 }
@@ -201,13 +204,17 @@ TEST_CASE("the parameters are canonical text and their hash changes with any opt
 
 TEST_CASE("options are read strictly from text") {
   Diagnostics diag;
-  const auto o = ReadOptions<Iso18571Options>({{"k_z", "3"}, {"a_0", "0.1"}}, "iso18571", "x.yaml", &diag);
+  const auto o =
+      ReadOptions<Iso18571Options>({{"k_z", "3"}, {"a_0", "0.1"}}, "iso18571", "x.yaml", &diag);
   CHECK(diag.empty());
   CHECK(o.k_z == 3);
   CHECK(o.a_0 == 0.1);
   Diagnostics bad;
-  ReadOptions<Iso18571Options>({{"k_zz", "2"}, {"k_p", "4"}, {"eps_m", "abc"}, {"alignment", "grid"}},
-                               "iso18571", "x.yaml", &bad);
+  ReadOptions<Iso18571Options>(
+      {{"k_zz", "2"}, {"k_p", "4"}, {"eps_m", "abc"}, {"alignment", "grid"}},
+      "iso18571",
+      "x.yaml",
+      &bad);
   REQUIRE(bad.size() == 4);
   const std::string text = bad.Format();
   CHECK_THAT(text, Contains("did you mean 'k_z'?"));
@@ -268,21 +275,29 @@ TEST_CASE("every vector implementation of the kernels gives the scalar code's bi
   }
   std::vector<double> d_ref(n);
   std::vector<uint8_t> m_ref(2 * (n + 7) / 8);
-  REQUIRE(kernels::DtwDiagonalStepWith("scalar", up.data(), left.data(), diag.data(), x.data(),
-                                       y.data(), d_ref.data(), m_ref.data(), n));
+  REQUIRE(kernels::DtwDiagonalStepWith("scalar",
+                                       up.data(),
+                                       left.data(),
+                                       diag.data(),
+                                       x.data(),
+                                       y.data(),
+                                       d_ref.data(),
+                                       m_ref.data(),
+                                       n));
   double dot_ref = 0;
   REQUIRE(kernels::StridedDotWith("scalar", x.data(), y.data(), n, &dot_ref));
   for (const char* isa : {"avx2", "avx512"}) {
     std::vector<double> d(n);
     std::vector<uint8_t> m(m_ref.size());
-    if (!kernels::DtwDiagonalStepWith(isa, up.data(), left.data(), diag.data(), x.data(), y.data(),
-                                      d.data(), m.data(), n)) {
+    if (!kernels::DtwDiagonalStepWith(
+            isa, up.data(), left.data(), diag.data(), x.data(), y.data(), d.data(), m.data(), n)) {
       WARN(isa << " not available on this machine: not checked");
       continue;
     }
     INFO(isa);
     CHECK(d == d_ref);
-    for (size_t k = 0; k < n; ++k) CHECK(kernels::DtwStepOf(m.data(), k) == kernels::DtwStepOf(m_ref.data(), k));
+    for (size_t k = 0; k < n; ++k)
+      CHECK(kernels::DtwStepOf(m.data(), k) == kernels::DtwStepOf(m_ref.data(), k));
     double dot = 0;
     REQUIRE(kernels::StridedDotWith(isa, x.data(), y.data(), n, &dot));
     CHECK(dot == dot_ref);

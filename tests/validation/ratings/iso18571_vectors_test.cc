@@ -21,7 +21,9 @@ const std::string kDir = std::string(BIOFID_TEST_DATA_DIR) + "/rating-vectors/";
 Signal LoadSignal(const std::string& file) {
   const CsvTable t = ReadCsv(kDir + file);
   Diagnostics diag;
-  Signal s{.name = file, .dimension = Dimension::Force(), .time = NumericColumn(t, 0, &diag),
+  Signal s{.name = file,
+           .dimension = Dimension::Force(),
+           .time = NumericColumn(t, 0, &diag),
            .value = NumericColumn(t, 1, &diag)};
   diag.ThrowIfAny();
   return s;
@@ -70,8 +72,8 @@ TEST_CASE("every reference vector with an agreed answer is reproduced to 1e-6") 
     const RatingResult r = RateIso18571(ref, cand, {});
     for (const char* key : {"Z", "EP", "EM", "ES", "R"}) {
       INFO(key);
-      CHECK_THAT(Sub(r, key), Catch::Matchers::WithinAbs(v["expected"][key].get<double>(),
-                                                         kVectorTol));
+      CHECK_THAT(Sub(r, key),
+                 Catch::Matchers::WithinAbs(v["expected"][key].get<double>(), kVectorTol));
     }
     CHECK(r.score == Sub(r, "R"));
     const nlohmann::json& tu = v["results"]["tugraz"];
@@ -113,8 +115,8 @@ TEST_CASE("a reference that is zero everywhere gets the documented answer with a
 
 TEST_CASE("two signals that are both zero everywhere are identical: every score is 1") {
   const nlohmann::json v = LoadJson("19_both_zero.json");
-  const RatingResult r = RateIso18571(LoadSignal(v["reference_csv"]),
-                                      LoadSignal(v["candidate_csv"]), {});
+  const RatingResult r =
+      RateIso18571(LoadSignal(v["reference_csv"]), LoadSignal(v["candidate_csv"]), {});
   for (const char* key : {"Z", "EP", "EM", "ES", "R"}) CHECK(Sub(r, key) == 1.0);
   CHECK_FALSE(r.warnings.empty());
 }
@@ -123,8 +125,8 @@ TEST_CASE("the DTW tie order matters on quantised data (vector 22)") {
   // algorithm.md: diagonal-first back-tracking gives E_M 0.969 instead of 0.982; this pins the
   // vertical, horizontal, diagonal order.
   const nlohmann::json v = LoadJson("22_quantized_ties.json");
-  const RatingResult r = RateIso18571(LoadSignal(v["reference_csv"]),
-                                      LoadSignal(v["candidate_csv"]), {});
+  const RatingResult r =
+      RateIso18571(LoadSignal(v["reference_csv"]), LoadSignal(v["candidate_csv"]), {});
   CHECK_THAT(Sub(r, "EM"), Catch::Matchers::WithinAbs(0.9818315287208662, kVectorTol));
 }
 

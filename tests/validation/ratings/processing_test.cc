@@ -73,7 +73,7 @@ TEST_CASE("the analytic gain meets the J211 corridor: -6 dB at 2.0775 CFC, ~-3 d
     CHECK(db_fh <= 0.5);
     CHECK(db_fh >= -1.0);
     const double db_fn = 20 * std::log10(CfcGain(cfc, dt, 5.0 / 3.0 * cfc));
-    CHECK(db_fn <= 0.5);   // J211/1 table: F_N within +0.5 / -4 dB
+    CHECK(db_fn <= 0.5);  // J211/1 table: F_N within +0.5 / -4 dB
     CHECK(db_fn >= -4.0);
     CHECK_THAT(db_fn, WithinAbs(-3.0, 0.1));
   }
@@ -119,7 +119,8 @@ TEST_CASE("the step response is antisymmetric about the step and settles at 0 an
     s.value.push_back(i >= c ? 1.0 : 0.0);
   }
   const Signal y = ApplyCfc(s, {.cfc = 60, .padding = "constant"}, nullptr);
-  for (size_t k = 0; k < 500; ++k) CHECK_THAT(y.value[c + k] + y.value[c - 1 - k], WithinAbs(1.0, 1e-9));
+  for (size_t k = 0; k < 500; ++k)
+    CHECK_THAT(y.value[c + k] + y.value[c - 1 - k], WithinAbs(1.0, 1e-9));
   CHECK_THAT(y.value.front(), WithinAbs(0.0, 1e-9));
   CHECK_THAT(y.value.back(), WithinAbs(1.0, 1e-9));
   // Butterworth overshoot of the forward-backward pair is small but present
@@ -156,7 +157,8 @@ TEST_CASE("the padding policy is a recorded parameter that changes the ends") {
 TEST_CASE("bad input to the filter is refused with the rule broken") {
   Signal s = Make(100, 1e-4, [](double t) { return t; });
   CHECK_THROWS_WITH(ApplyCfc(s, {.cfc = 100}, nullptr), Contains("60, 180, 600, 1000"));
-  CHECK_THROWS_WITH(ApplyCfc(s, {.cfc = 600, .padding = "mirror"}, nullptr), Contains("odd_reflect"));
+  CHECK_THROWS_WITH(ApplyCfc(s, {.cfc = 600, .padding = "mirror"}, nullptr),
+                    Contains("odd_reflect"));
   Signal slow = Make(100, 1e-3, [](double t) { return t; });
   CHECK_THROWS_WITH(ApplyCfc(slow, {.cfc = 1000}, nullptr), Contains("Nyquist"));
   Signal bad = s;
@@ -176,7 +178,8 @@ TEST_CASE("resampling a piecewise-linear signal is exact and never extrapolates"
   ProcessingLog log;
   const Signal g = Resample(s, {.dt = 1e-4}, &log);
   REQUIRE(g.size() == 101);
-  for (size_t i = 0; i < g.size(); ++i) CHECK_THAT(g.value[i], WithinAbs(3.0 + 2000.0 * g.time[i], 1e-9));
+  for (size_t i = 0; i < g.size(); ++i)
+    CHECK_THAT(g.value[i], WithinAbs(3.0 + 2000.0 * g.time[i], 1e-9));
   CHECK(g.time.back() == s.time.back());
   CHECK(log.size() == 1);
   CHECK_THAT(log[0].parameters, Contains("dt=0.0001"));
@@ -192,7 +195,8 @@ TEST_CASE("an explicit interval keeps the samples inside it") {
   CHECK(c.time.front() == s.time[11]);
   CHECK(c.time.back() == s.time[30]);
   CHECK_THAT(log.at(0).parameters, Contains("start=0.0105"));
-  CHECK_THROWS_WITH(CutInterval(s, {.start = 1.0, .end = 2.0}, nullptr), Contains("keeps 0 samples"));
+  CHECK_THROWS_WITH(CutInterval(s, {.start = 1.0, .end = 2.0}, nullptr),
+                    Contains("keeps 0 samples"));
 }
 
 TEST_CASE("the automatic interval follows the CORA thresholds on a half-sine") {
@@ -217,7 +221,8 @@ TEST_CASE("signals with different rates and lengths are aligned on the reference
   const AlignedPair p = AlignToReference(ref, cand, &log);
   REQUIRE(p.reference.size() == 81);
   CHECK(p.reference.time == p.candidate.time);
-  for (size_t i = 0; i < 81; ++i) CHECK_THAT(p.candidate.value[i], WithinAbs(p.reference.value[i], 1e-4));
+  for (size_t i = 0; i < 81; ++i)
+    CHECK_THAT(p.candidate.value[i], WithinAbs(p.reference.value[i], 1e-4));
   CHECK_THAT(log.at(0).parameters, Contains("policy=reference_grid"));
   const AlignedPair q = AlignOnGrid(ref, cand, 5e-4, nullptr);
   CHECK(q.reference.size() == 161);
@@ -242,14 +247,16 @@ TEST_CASE("processing and rating options read strictly from catalog YAML") {
   Diagnostics diag;
   const CfcOptions f = ReadYaml<CfcOptions>(
       LoadYamlString("cfc: 180\npadding: constant\npad_duration: 5 ms\n", "case.yaml", &diag),
-      "case.yaml", &diag);
+      "case.yaml",
+      &diag);
   CHECK(diag.empty());
   CHECK(f.cfc == 180);
   CHECK(f.padding == "constant");
   REQUIRE(f.pad_duration);
   CHECK_THAT(*f.pad_duration, WithinAbs(0.005, 1e-15));
   Diagnostics bad;
-  ReadYaml<CfcOptions>(LoadYamlString("cfc: 600\npaddng: zero\n", "case.yaml", &bad), "case.yaml", &bad);
+  ReadYaml<CfcOptions>(
+      LoadYamlString("cfc: 600\npaddng: zero\n", "case.yaml", &bad), "case.yaml", &bad);
   REQUIRE(bad.size() == 1);
   CHECK_THAT(bad.Format(), Contains("case.yaml:2:1"));
   CHECK_THAT(bad.Format(), Contains("did you mean 'padding'"));

@@ -28,11 +28,21 @@ Signal RandomSignal(Rng* rng, size_t n, int kind) {
     s.time.push_back(static_cast<double>(i) * 1e-4);
     double v = 0;
     switch (kind) {
-      case 0: v = scale * std::sin(0.02 * static_cast<double>(i)) * (rng->Uniform() + 0.5); break;
-      case 1: v = i == n / 2 ? scale : 0.0; break;                      // a spike
-      case 2: v = scale; break;                                          // constant
-      case 3: v = 0.0; break;                                            // zero
-      default: v = scale * (rng->Uniform() - 0.5); break;               // noise
+      case 0:
+        v = scale * std::sin(0.02 * static_cast<double>(i)) * (rng->Uniform() + 0.5);
+        break;
+      case 1:
+        v = i == n / 2 ? scale : 0.0;
+        break;  // a spike
+      case 2:
+        v = scale;
+        break;  // constant
+      case 3:
+        v = 0.0;
+        break;  // zero
+      default:
+        v = scale * (rng->Uniform() - 0.5);
+        break;  // noise
     }
     s.value.push_back(v);
   }
@@ -60,8 +70,10 @@ TEST_CASE("every method returns a finite score in [0, 1] for any valid input") {
     corridors::TimeBand band{.lower = {.name = "lo", .x = ref.time, .y = ref.value},
                              .upper = {.name = "hi", .x = ref.time, .y = ref.value}};
     for (double& y : band.upper.y) y += std::abs(y) * 0.1;
-    const corridors::Corridor c{.id = "c", .x_dimension = Dimension::Time(),
-                                .y_dimension = Dimension::Force(), .shape = band};
+    const corridors::Corridor c{.id = "c",
+                                .x_dimension = Dimension::Time(),
+                                .y_dimension = Dimension::Force(),
+                                .shape = band};
     for (const char* method : {"iso18571", "cora", "peak", "containment"}) {
       INFO(method << " band trial " << trial);
       const RatingResult r = Rate(method, {.response = &cand, .corridor = &c}, {});

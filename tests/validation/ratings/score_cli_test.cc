@@ -53,7 +53,8 @@ TEST_CASE("biofid score prints the sub-scores as text; every method runs") {
   CHECK_THAT(iso.out, Contains("EP"));
   CHECK_THAT(iso.out, Contains("parameters hash"));
   for (const char* m : {"cora", "peak"}) {
-    CHECK(Biofid(std::string("score --method ") + m + " " + Pair("04_shift_plus_2ms")).exit_code == 0);
+    CHECK(Biofid(std::string("score --method ") + m + " " + Pair("04_shift_plus_2ms")).exit_code ==
+          0);
   }
 }
 
@@ -61,7 +62,8 @@ TEST_CASE("biofid score: bad input exits 2 with the rule broken") {
   const Run unknown = Biofid("score " + Pair("01_identical_halfsine") + " --option kz=2");
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.out, Contains("did you mean 'k_z'?"));
-  const Run missing = Biofid("score /nonexistent.csv " + kVectors + "01_identical_halfsine_cand.csv");
+  const Run missing =
+      Biofid("score /nonexistent.csv " + kVectors + "01_identical_halfsine_cand.csv");
   CHECK(missing.exit_code == 2);
   const Run biorank = Biofid("score --method biorank " + Pair("01_identical_halfsine"));
   CHECK(biorank.exit_code == 2);
