@@ -5,15 +5,26 @@ include(Catch)
 add_library(biofid_catch_main OBJECT catch_main.cc)
 target_link_libraries(biofid_catch_main PUBLIC Catch2::Catch2)
 
-# biofid_test(<name> SOURCES ... DEPENDS ...)
+# The end-to-end tests run the biofid executable through one helper (biofid_command.h).
+add_library(biofid_test_command STATIC biofid_command.cc)
+target_link_libraries(biofid_test_command PUBLIC biofid_options biofid_core Catch2::Catch2)
+target_include_directories(biofid_test_command PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(biofid_test_command PRIVATE BIOFID_EXE="$<TARGET_FILE:biofid>")
+
+# biofid_test(<name> SOURCES ... DEPENDS ... [RUNS_BIOFID])
+# RUNS_BIOFID: the test runs the biofid command (built first, reached through RunBiofid).
 function(biofid_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "RUNS_BIOFID" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:biofid_catch_main>)
   target_link_libraries(${name} PRIVATE biofid_options Catch2::Catch2 ${ARG_DEPENDS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     BIOFID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     BIOFID_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(ARG_RUNS_BIOFID)
+    target_link_libraries(${name} PRIVATE biofid_test_command)
+    add_dependencies(${name} biofid)
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -16,6 +16,7 @@ biofid_test(test_calibration
 
 biofid_test(test_calibrate_cli
   SOURCES calibrate_cli_test.cc
-  DEPENDS biofid_calibration)
-add_dependencies(test_calibrate_cli biofid)
+  DEPENDS biofid_calibration
+  RUNS_BIOFID)
+# the Ctrl-C test starts biofid itself, to signal it
 target_compile_definitions(test_calibrate_cli PRIVATE BIOFID_EXE="$<TARGET_FILE:biofid>")

@@ -5,9 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -17,29 +15,15 @@
 #include "core/atomic_file.h"
 #include "core/source_tree.h"
 #include "solver/body_model.h"
+#include "tests/biofid_command.h"
 
 namespace biofid {
 namespace {
 
 using Catch::Matchers::Contains;
+using testing::CommandRun;
+using testing::RunBiofid;
 namespace fs = std::filesystem;
-
-struct Run {
-  int exit_code;
-  std::string output;
-};
-
-Run Biofid(const std::string& args) {
-  const std::string command =
-      std::string("cd '") + SourceDir().string() + "' && '" BIOFID_EXE "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 fs::path FreshDir(const std::string& name) {
   const auto dir = fs::temp_directory_path() / ("biofid_calibrate_cli_" + name);
@@ -52,17 +36,17 @@ TEST_CASE("biofid calibrate: bad input is exit 2 with file:line and nothing is w
   const fs::path dir = FreshDir("bad");
   std::ofstream(dir / "bad.yaml") << "name: bad\nparameters:\n  - {path: thorax/stifness}\ntests:\n"
                                      "  - {test: lebarbe2012_hub_4.3ms}\nmystery: 1\n";
-  const Run r =
-      Biofid("calibrate " + (dir / "bad.yaml").string() + " --out " + (dir / "out.yaml").string());
+  const CommandRun r = RunBiofid("calibrate " + (dir / "bad.yaml").string() + " --out " +
+                                 (dir / "out.yaml").string());
   INFO(r.output);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Contains("bad.yaml:6:1: mystery: unknown key"));
-  const Run r2 = [&] {
+  const CommandRun r2 = [&] {
     std::ofstream(dir / "bad.yaml")
         << "name: bad\nparameters:\n  - {path: thorax/stifness}\ntests:\n"
            "  - {test: lebarbe2012_hub_4.3ms}\n";
-    return Biofid("calibrate " + (dir / "bad.yaml").string() + " --out " +
-                  (dir / "out.yaml").string());
+    return RunBiofid("calibrate " + (dir / "bad.yaml").string() + " --out " +
+                     (dir / "out.yaml").string());
   }();
   CHECK(r2.exit_code == 2);
   CHECK_THAT(r2.output, Contains("bad.yaml:3:") && Contains("did you mean 'thorax/stiffness'"));
@@ -73,7 +57,7 @@ TEST_CASE(
     "biofid calibrate writes the set, its log and report; the same problem gives the same set") {
   const fs::path dir = FreshDir("fit");
   const std::string args = "calibrate calibration/problems/thorax_frontal_hub.yaml --quiet --out ";
-  const Run a = Biofid(args + (dir / "a.yaml").string());
+  const CommandRun a = RunBiofid(args + (dir / "a.yaml").string());
   INFO(a.output);
   REQUIRE(a.exit_code == 0);
   CHECK_THAT(
@@ -85,7 +69,7 @@ TEST_CASE(
   const solver::BodyModel am50 = solver::LoadBodyModel(SourceDir() / "solver/models/am50.yaml");
   const solver::ParameterSet set = solver::LoadParameterSet(dir / "a.yaml", am50.parameters);
   CHECK(set.values.size() == 4);
-  const Run b = Biofid(args + (dir / "b.yaml").string());
+  const CommandRun b = RunBiofid(args + (dir / "b.yaml").string());
   REQUIRE(b.exit_code == 0);
   CHECK(ReadFile(dir / "a.yaml") == ReadFile(dir / "b.yaml"));
 }

@@ -1,8 +1,5 @@
 // End-to-end: the biofid command as a user runs it.
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -12,30 +9,16 @@
 #include "core/source_tree.h"
 #include "reports/gate.h"
 #include "reports/results_json.h"
+#include "tests/biofid_command.h"
 #include "tests/validation/catalog/fixture.h"
 
 namespace biofid {
 namespace {
 
 using Catch::Matchers::Contains;
+using testing::CommandRun;
+using testing::RunBiofid;
 namespace fs = std::filesystem;
-
-struct Run {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Run Biofid(const std::string& args) {
-  const std::string command =
-      std::string("cd '") + SourceDir().string() + "' && '" BIOFID_EXE "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 fs::path FreshDir(const std::string& name) {
   const auto dir = fs::temp_directory_path() / ("biofid_cli_" + name);
@@ -45,20 +28,20 @@ fs::path FreshDir(const std::string& name) {
 
 TEST_CASE("every subcommand has --help") {
   for (const char* sub : {"", "list", "lint", "run", "report", "gate", "schema"}) {
-    const Run r = Biofid(std::string(sub) + " --help");
+    const CommandRun r = RunBiofid(std::string(sub) + " --help");
     INFO(sub << ": " << r.output);
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.output, Contains("Usage"));
   }
-  CHECK(Biofid("").exit_code == 2);
-  CHECK(Biofid("frobnicate").exit_code == 2);
+  CHECK(RunBiofid("").exit_code == 2);
+  CHECK(RunBiofid("frobnicate").exit_code == 2);
 }
 
 TEST_CASE("lint accepts the shipped catalog, list shows it") {
-  const Run lint = Biofid("lint");
+  const CommandRun lint = RunBiofid("lint");
   INFO(lint.output);
   CHECK(lint.exit_code == 0);
-  const Run list = Biofid("list");
+  const CommandRun list = RunBiofid("list");
   CHECK(list.exit_code == 0);
   CHECK_THAT(list.output, Contains("lebarbe2012_hub_4.3ms"));
   CHECK_THAT(list.output, Contains("lebarbe2012_hub_6.7ms"));
@@ -67,7 +50,7 @@ TEST_CASE("lint accepts the shipped catalog, list shows it") {
 
 TEST_CASE("run, report and gate on the shipped catalog") {
   const fs::path out = FreshDir("run");
-  const Run run = Biofid("run --quiet --out '" + out.string() + "'");
+  const CommandRun run = RunBiofid("run --quiet --out '" + out.string() + "'");
   INFO(run.output);
   REQUIRE(run.exit_code == 0);
   const reports::RunResult results = reports::ReadResults(out / "results.json");
@@ -92,8 +75,8 @@ TEST_CASE("run, report and gate on the shipped catalog") {
   CHECK(std::find(ids.begin(), ids.end(), "lebarbe2012_hub_4.3ms") != ids.end());
   CHECK(std::find(ids.begin(), ids.end(), "lebarbe2012_hub_6.7ms") != ids.end());
 
-  const Run report = Biofid("report --results '" + (out / "results.json").string() + "' --out '" +
-                            (out / "report").string() + "'");
+  const CommandRun report = RunBiofid("report --results '" + (out / "results.json").string() +
+                                      "' --out '" + (out / "report").string() + "'");
   REQUIRE(report.exit_code == 0);
   const std::string html = ReadFile(out / "report" / "index.html");
   for (const auto& id : ids) CHECK_THAT(html, Contains("id=\"test-" + id + "\""));
@@ -102,7 +85,7 @@ TEST_CASE("run, report and gate on the shipped catalog") {
   CHECK(html.find("<script") == std::string::npos);  // self-contained, nothing to run
 
   // the gate's exit code follows the thresholds written in the YAML
-  const Run gate = Biofid("gate --results '" + (out / "results.json").string() + "'");
+  const CommandRun gate = RunBiofid("gate --results '" + (out / "results.json").string() + "'");
   CHECK(gate.exit_code == (reports::EvaluateGate(results).passed ? 0 : 1));
   CHECK_THAT(gate.output, Contains("gate: "));
 }
@@ -117,15 +100,15 @@ TEST_CASE("the gate fails a test that misses its threshold and passes it when me
   f.WriteCase();
   const fs::path out = FreshDir("gate");
   const std::string catalog = "--catalog '" + f.catalog.string() + "'";
-  REQUIRE(Biofid("run --quiet " + catalog + " --out '" + out.string() + "'").exit_code == 0);
-  const Run fail = Biofid("gate --results '" + (out / "results.json").string() + "'");
+  REQUIRE(RunBiofid("run --quiet " + catalog + " --out '" + out.string() + "'").exit_code == 0);
+  const CommandRun fail = RunBiofid("gate --results '" + (out / "results.json").string() + "'");
   CHECK(fail.exit_code == 1);
   CHECK_THAT(fail.output, Contains("FAIL"));
 
   Replace(&f.yaml, "threshold: 0.5", "threshold: 0.0");
   f.WriteCase();
-  REQUIRE(Biofid("run --quiet " + catalog + " --out '" + out.string() + "'").exit_code == 0);
-  CHECK(Biofid("gate --results '" + (out / "results.json").string() + "'").exit_code == 0);
+  REQUIRE(RunBiofid("run --quiet " + catalog + " --out '" + out.string() + "'").exit_code == 0);
+  CHECK(RunBiofid("gate --results '" + (out / "results.json").string() + "'").exit_code == 0);
 }
 
 TEST_CASE("bad input exits 2 with the diagnostics and writes nothing") {
@@ -135,17 +118,19 @@ TEST_CASE("bad input exits 2 with the diagnostics and writes nothing") {
   Replace(&f.yaml, "mass: 23.4 kg", "mass: -23.4 kg");
   f.WriteCase();
   const fs::path out = FreshDir("bad_run");
-  const Run run = Biofid("run --catalog '" + f.catalog.string() + "' --out '" + out.string() + "'");
+  const CommandRun run =
+      RunBiofid("run --catalog '" + f.catalog.string() + "' --out '" + out.string() + "'");
   CHECK(run.exit_code == 2);
   CHECK_THAT(
       run.output,
       Contains("case.yaml:15:22: setup.hub_impact.impactor.mass = \"-23.4 kg\": must be > 0 kg"));
   CHECK_FALSE(fs::exists(out));
 
-  const Run lint = Biofid("lint --catalog '" + f.catalog.string() + "'");
+  const CommandRun lint = RunBiofid("lint --catalog '" + f.catalog.string() + "'");
   CHECK(lint.exit_code == 2);
 
-  const Run set = Biofid("run --quiet --set thorax/stifness=1kN/m --out '" + out.string() + "'");
+  const CommandRun set =
+      RunBiofid("run --quiet --set thorax/stifness=1kN/m --out '" + out.string() + "'");
   CHECK(set.exit_code == 2);
   CHECK_THAT(set.output, Contains("did you mean 'thorax/stiffness'"));
   CHECK_FALSE(fs::exists(out));
@@ -153,19 +138,19 @@ TEST_CASE("bad input exits 2 with the diagnostics and writes nothing") {
 
 TEST_CASE("run uses the shipped calibrated parameter set unless told otherwise") {
   const fs::path dir = FreshDir("params");
-  REQUIRE(Biofid("run --quiet --only 'lebarbe*' --out '" + (dir / "default").string() + "'")
+  REQUIRE(RunBiofid("run --quiet --only 'lebarbe*' --out '" + (dir / "default").string() + "'")
               .exit_code == 0);
-  REQUIRE(
-      Biofid("run --quiet --only 'lebarbe*' --params none --out '" + (dir / "none").string() + "'")
-          .exit_code == 0);
+  REQUIRE(RunBiofid("run --quiet --only 'lebarbe*' --params none --out '" +
+                    (dir / "none").string() + "'")
+              .exit_code == 0);
   const auto calibrated = reports::ReadResults(dir / "default" / "results.json");
   const auto defaults = reports::ReadResults(dir / "none" / "results.json");
   CHECK(calibrated.parameter_set == "am50-calibrated");
   CHECK_THAT(calibrated.parameter_set_file, Contains("am50-calibrated.yaml"));
   CHECK(defaults.parameter_set == "defaults");
   CHECK(calibrated.parameter_hash != defaults.parameter_hash);
-  const Run bad =
-      Biofid("run --quiet --params /nonexistent.yaml --out '" + (dir / "bad").string() + "'");
+  const CommandRun bad =
+      RunBiofid("run --quiet --params /nonexistent.yaml --out '" + (dir / "bad").string() + "'");
   CHECK(bad.exit_code == 2);
   CHECK_FALSE(fs::exists(dir / "bad"));
 }
@@ -173,20 +158,20 @@ TEST_CASE("run uses the shipped calibrated parameter set unless told otherwise")
 TEST_CASE("truncated results and other schema versions are refused") {
   const fs::path dir = FreshDir("results");
   const fs::path good = dir / "good.json";
-  REQUIRE(
-      Biofid("run --quiet --only 'lebarbe2012_hub_4.3ms' --out '" + dir.string() + "'").exit_code ==
-      0);
+  REQUIRE(RunBiofid("run --quiet --only 'lebarbe2012_hub_4.3ms' --out '" + dir.string() + "'")
+              .exit_code == 0);
   const std::string text = ReadFile(dir / "results.json");
   WriteFileAtomically(dir / "truncated.json", text.substr(0, text.size() / 2));
-  const Run truncated = Biofid("gate --results '" + (dir / "truncated.json").string() + "'");
+  const CommandRun truncated =
+      RunBiofid("gate --results '" + (dir / "truncated.json").string() + "'");
   CHECK(truncated.exit_code == 2);
   CHECK_THAT(truncated.output, Contains("truncated or malformed"));
 
   std::string other = text;
   other.replace(other.find("\"schema_version\": 1"), 19, "\"schema_version\": 99");
   WriteFileAtomically(dir / "other.json", other);
-  const Run version = Biofid("report --results '" + (dir / "other.json").string() + "' --out '" +
-                             (dir / "r").string() + "'");
+  const CommandRun version = RunBiofid("report --results '" + (dir / "other.json").string() +
+                                       "' --out '" + (dir / "r").string() + "'");
   CHECK(version.exit_code == 2);
   CHECK_THAT(version.output, Contains("schema_version = \"99\""));
   CHECK_FALSE(fs::exists(dir / "r"));

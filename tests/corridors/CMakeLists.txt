@@ -12,7 +12,6 @@ target_compile_definitions(test_corridors PRIVATE BIOFID_CORRIDOR_DATA_DIR="${PR
 # `biofid corridor build` end to end (a separate executable: it needs the whole biofid command).
 biofid_test(test_corridor_cli
   SOURCES corridor_cli_test.cc
-  DEPENDS biofid_corridors)
-add_dependencies(test_corridor_cli biofid)
-target_compile_definitions(test_corridor_cli PRIVATE BIOFID_EXE="$<TARGET_FILE:biofid>"
-                           BIOFID_CORRIDOR_DATA_DIR="${PROJECT_SOURCE_DIR}/corridors/data")
+  DEPENDS biofid_corridors
+  RUNS_BIOFID)
+target_compile_definitions(test_corridor_cli PRIVATE BIOFID_CORRIDOR_DATA_DIR="${PROJECT_SOURCE_DIR}/corridors/data")

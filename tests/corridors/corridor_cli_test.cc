@@ -1,9 +1,6 @@
 // End-to-end: `biofid corridor build` as a user runs it, on the published data and on plain CSVs,
 // and every way its input can be wrong (exit code 2, the file and the rule named, nothing written).
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -12,30 +9,17 @@
 #include "core/atomic_file.h"
 #include "core/interpolate.h"
 #include "corridors/data_file.h"
+#include "tests/biofid_command.h"
 
 namespace biofid::corridors {
 namespace {
 
 using Catch::Matchers::Contains;
+using testing::CommandRun;
+using testing::RunBiofid;
 namespace fs = std::filesystem;
 
 const std::string kData = BIOFID_CORRIDOR_DATA_DIR;
-
-struct Run {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Run Biofid(const std::string& args) {
-  const std::string command = "'" BIOFID_EXE "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 fs::path FreshDir(const std::string& name) {
   const auto dir = fs::temp_directory_path() / ("biofid_corridor_cli_" + name);
@@ -52,8 +36,8 @@ TEST_CASE("corridor build: ARCGen of the eight Kroell loops, with sidecar and pl
       kData +
       "/thorax_hub_kroell_lobdell_lebarbe/"
       "kroell1971_16mph_50lb_individual_force_deflection_in_lb_dense_ARCGen-Python.csv";
-  const Run r = Biofid("corridor build --method arcgen " + Q(kroell) + " --out " +
-                       Q(dir / "kroell.csv") + " --plot " + Q(dir / "kroell.svg"));
+  const CommandRun r = RunBiofid("corridor build --method arcgen " + Q(kroell) + " --out " +
+                                 Q(dir / "kroell.csv") + " --plot " + Q(dir / "kroell.svg"));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Contains("ARCGen") && Contains("of 8 specimens"));
@@ -89,7 +73,7 @@ TEST_CASE(
        {"PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"}) {
     args += " '" + f + ":" + v + "'";
   }
-  const Run r = Biofid(args);
+  const CommandRun r = RunBiofid(args);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const DataFile published = LoadDataFile(f);
@@ -109,9 +93,9 @@ TEST_CASE("corridor build: plain two-column CSVs with units on the command line"
   std::ofstream(dir / "b.csv") << "t,F\n0,0\n10,1.4\n20,3.1\n30,1.6\n40,0.2\n";
   std::ofstream(dir / "c.csv") << "t,F\n0,0\n10,0.8\n20,2.0\n30,0.7\n40,0\n";
   const std::string in = Q(dir / "a.csv") + " " + Q(dir / "b.csv") + " " + Q(dir / "c.csv");
-  const Run r =
-      Biofid("corridor build --method meansd " + in +
-             " --x-unit ms --y-unit kN --points 5 --sd population --out " + Q(dir / "band.csv"));
+  const CommandRun r =
+      RunBiofid("corridor build --method meansd " + in +
+                " --x-unit ms --y-unit kN --points 5 --sd population --out " + Q(dir / "band.csv"));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const DataFile band = LoadDataFile(dir / "band.csv");
@@ -152,17 +136,18 @@ TEST_CASE("corridor build refuses bad input by file, line and rule, and writes n
       {Q(dir / "a.csv") + units, "a corridor needs at least 2 specimen curves"},
   };
   for (const Case& c : cases) {
-    const Run r = Biofid("corridor build --method meansd " + c.args + out);
+    const CommandRun r = RunBiofid("corridor build --method meansd " + c.args + out);
     INFO(c.args << "\n" << r.output);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Contains(c.message));
     CHECK(!fs::exists(dir / "out.csv"));
   }
-  const Run xy = Biofid("corridor build --method meansd '" + kData +
-                        "/thorax_tabletop_kent2004/kent2004_Hub_individual_PMHS_mm_N.csv'" + out);
+  const CommandRun xy =
+      RunBiofid("corridor build --method meansd '" + kData +
+                "/thorax_tabletop_kent2004/kent2004_Hub_individual_PMHS_mm_N.csv'" + out);
   CHECK(xy.exit_code == 2);
   CHECK_THAT(xy.output, Contains("averages at equal times, but the specimens are x-y curves"));
-  const Run method = Biofid("corridor build --method median " + Q(dir / "a.csv") + out);
+  const CommandRun method = RunBiofid("corridor build --method median " + Q(dir / "a.csv") + out);
   CHECK(method.exit_code == 2);
   CHECK(!fs::exists(dir / "out.csv"));
 }

@@ -14,9 +14,8 @@ biofid_test(test_reports
 # End-to-end through the biofid command.
 biofid_test(test_reports_cli
   SOURCES report_cli_test.cc
-  DEPENDS biofid_reports SQLite::SQLite3)
-add_dependencies(test_reports_cli biofid)
-target_compile_definitions(test_reports_cli PRIVATE BIOFID_EXE="$<TARGET_FILE:biofid>")
+  DEPENDS biofid_reports SQLite::SQLite3
+  RUNS_BIOFID)
 
 # The report in a real browser: headless Chromium through ChromeDriver checks every section
 # and plot and that no script error occurs, and saves screenshots under the build folder.

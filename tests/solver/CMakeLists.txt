@@ -26,7 +26,5 @@ endif()
 
 # End-to-end test of `biofid simulate` (cli/simulate_command.cc).
 if(TARGET biofid)
-  biofid_test(test_simulate_cli SOURCES simulate_cli_test.cc DEPENDS biofid_core)
-  add_dependencies(test_simulate_cli biofid)
-  target_compile_definitions(test_simulate_cli PRIVATE BIOFID_EXE="$<TARGET_FILE:biofid>")
+  biofid_test(test_simulate_cli SOURCES simulate_cli_test.cc DEPENDS biofid_core RUNS_BIOFID)
 endif()

@@ -1,8 +1,5 @@
 // End-to-end: `biofid simulate` as a user runs it.
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,29 +7,15 @@
 #include <catch2/catch.hpp>
 
 #include "core/source_tree.h"
+#include "tests/biofid_command.h"
 
 namespace biofid {
 namespace {
 
 using Catch::Matchers::Contains;
+using testing::CommandRun;
+using testing::RunBiofid;
 namespace fs = std::filesystem;
-
-struct Run {
-  int exit_code;
-  std::string output;
-};
-
-Run Biofid(const std::string& args) {
-  const std::string command =
-      "cd '" + SourceDir().string() + "' && '" BIOFID_EXE "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 std::string Read(const fs::path& p) {
   std::ifstream in(p);
@@ -44,7 +27,7 @@ std::string Read(const fs::path& p) {
 TEST_CASE("biofid simulate writes every channel as CSV with units and a summary") {
   const fs::path out = fs::temp_directory_path() / "biofid_simulate_cli";
   fs::remove_all(out);
-  const Run r = Biofid(
+  const CommandRun r = RunBiofid(
       "simulate solver/models/examples/sled_occupant.yaml --duration 0.02 --set "
       "bodies/torso/mass=32kg --out '" +
       out.string() + "'");
@@ -61,7 +44,7 @@ TEST_CASE("biofid simulate writes every channel as CSV with units and a summary"
 }
 
 TEST_CASE("biofid simulate reports bad input with exit code 2 and a numerical failure with 1") {
-  const Run bad = Biofid(
+  const CommandRun bad = RunBiofid(
       "simulate solver/models/examples/sled_occupant.yaml --set bodies/torso/mas=3kg --out /tmp/x");
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.output, Contains("did you mean 'bodies/torso/mass'"));
@@ -73,12 +56,14 @@ TEST_CASE("biofid simulate reports bad input with exit code 2 and a numerical fa
          "joint_elements:\n  - {name: s, joint: a, stiffness: 1e12 N/m, reference: 0 m}\n"
          "simulation: {duration: 1 s, step: 1 ms, output_interval: 1 ms}\n";
   const fs::path out = fs::temp_directory_path() / "biofid_unstable_out";
-  const Run blown = Biofid("simulate '" + model.string() + "' --out '" + out.string() + "'");
+  const CommandRun blown =
+      RunBiofid("simulate '" + model.string() + "' --out '" + out.string() + "'");
   INFO(blown.output);
   CHECK(blown.exit_code == 1);
   CHECK_THAT(blown.output, Contains("simulation failed at t = "));
   CHECK_THAT(Read(out / "summary.json"), Contains("\"status\": \"failed\""));
-  const Run list = Biofid("simulate solver/models/examples/sled_occupant.yaml --list-parameters");
+  const CommandRun list =
+      RunBiofid("simulate solver/models/examples/sled_occupant.yaml --list-parameters");
   CHECK(list.exit_code == 0);
   CHECK_THAT(list.output, Contains("muscles/neck_extensor/max_stress  = 539366 Pa"));
 }

@@ -10,6 +10,5 @@ biofid_test(test_components
     indentation_test.cc
     missing_data_test.cc
     catalog_entries_test.cc
-  DEPENDS biofid_validation)
-add_dependencies(test_components biofid)
-target_compile_definitions(test_components PRIVATE BIOFID_EXE="$<TARGET_FILE:biofid>")
+  DEPENDS biofid_validation
+  RUNS_BIOFID)

@@ -1,11 +1,8 @@
 // Every shipped catalog entry lints and runs without erroring (library and `biofid`), and the
 // corridors the catalog constructs at load time are what the corridor layer builds from the data
 // files, with the properties of the construction checked against the data.
-#include <sys/wait.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -17,6 +14,7 @@
 #include "core/interpolate.h"
 #include "core/source_tree.h"
 #include "corridors/construction/build_corridor.h"
+#include "tests/biofid_command.h"
 #include "validation/loader/catalog.h"
 #include "validation/runner/runner.h"
 
@@ -24,6 +22,8 @@ namespace biofid::validation {
 namespace {
 
 using Catch::Matchers::Contains;
+using testing::CommandRun;
+using testing::RunBiofid;
 namespace fs = std::filesystem;
 
 const Catalog& Shipped() {
@@ -67,31 +67,19 @@ TEST_CASE("every shipped catalog entry runs: rated, or not rated for want of its
   }
 }
 
-std::pair<int, std::string> Biofid(const std::string& args) {
-  const std::string command =
-      "cd '" + SourceDir().string() + "' && '" BIOFID_EXE "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
 TEST_CASE("biofid lint, run and report take the shipped catalog") {
-  const auto lint = Biofid("lint");
-  INFO(lint.second);
-  REQUIRE(lint.first == 0);
+  const auto lint = RunBiofid("lint");
+  INFO(lint.output);
+  REQUIRE(lint.exit_code == 0);
   const fs::path out = fs::temp_directory_path() / "biofid_components_run";
   fs::remove_all(out);
-  const auto run = Biofid("run --quiet --out '" + out.string() + "'");
-  INFO(run.second);
-  REQUIRE(run.first == 0);
-  CHECK_THAT(run.second, Contains(" 0 errored"));
-  const auto report = Biofid("report --results '" + (out / "results.json").string() + "' --out '" +
-                             (out / "report").string() + "'");
-  REQUIRE(report.first == 0);
+  const auto run = RunBiofid("run --quiet --out '" + out.string() + "'");
+  INFO(run.output);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.output, Contains(" 0 errored"));
+  const auto report = RunBiofid("report --results '" + (out / "results.json").string() +
+                                "' --out '" + (out / "report").string() + "'");
+  REQUIRE(report.exit_code == 0);
   const std::string html = ReadFile(out / "report" / "index.html");
   for (const auto& t : Shipped().tests) CHECK_THAT(html, Contains("id=\"test-" + t.spec.id + "\""));
 }

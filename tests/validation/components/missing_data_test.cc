@@ -3,10 +3,7 @@
 // corridor file with its provenance where missing_data says, they are rated. The corridor files
 // here are test fixtures the test writes from the model's own response (a band around it), not
 // experimental data, and live in a temporary folder only.
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -16,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/source_tree.h"
+#include "tests/biofid_command.h"
 #include "validation/loader/catalog.h"
 #include "validation/runner/runner.h"
 
@@ -23,6 +21,8 @@ namespace biofid::validation {
 namespace {
 
 using Catch::Matchers::Contains;
+using testing::CommandRun;
+using testing::RunBiofid;
 namespace fs = std::filesystem;
 
 fs::path Fresh(const std::string& name) {
@@ -176,19 +176,6 @@ TEST_CASE(
   }
 }
 
-std::string RunIn(const fs::path& dir, const std::string& args) {
-  const std::string command = "cd '" + dir.string() + "' && '" BIOFID_EXE "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
-  const int status = pclose(pipe);
-  REQUIRE(WIFEXITED(status));
-  REQUIRE(WEXITSTATUS(status) == 0);
-  return out;
-}
-
 TEST_CASE("biofid run rates a Kajzer test once the file is where missing_data says") {
   // the shipped test case unchanged; its expected_file is relative to the project root, which
   // for `biofid run` is the working folder when that holds the file
@@ -197,8 +184,9 @@ TEST_CASE("biofid run rates a Kajzer test once the file is where missing_data sa
   const fs::path shipped =
       SourceDir() / "validation/catalog/lower_extremity/kajzer1997_knee_shear_40kmh.yaml";
   fs::copy_file(shipped, root / "catalog" / shipped.filename());
-  const std::string before = RunIn(root, "run --params none --catalog catalog --out out_before");
-  CHECK_THAT(before, Contains("0 passed, 0 failed, 1 not rated, 0 errored"));
+  const CommandRun before = RunBiofid("run --params none --catalog catalog --out out_before", root);
+  REQUIRE(before.exit_code == 0);
+  CHECK_THAT(before.output, Contains("0 passed, 0 failed, 1 not rated, 0 errored"));
 
   const Catalog c = Load(root / "catalog");
   const CaseResult r =
@@ -209,8 +197,9 @@ TEST_CASE("biofid run rates a Kajzer test once the file is where missing_data sa
     REQUIRE(std::regex_search(k.unavailable, m, expected));
     WriteBand(r, k, root / m[1].str());
   }
-  const std::string after = RunIn(root, "run --params none --catalog catalog --out out_after");
-  CHECK_THAT(after, Contains("1 passed, 0 failed, 0 not rated, 0 errored"));
+  const CommandRun after = RunBiofid("run --params none --catalog catalog --out out_after", root);
+  REQUIRE(after.exit_code == 0);
+  CHECK_THAT(after.output, Contains("1 passed, 0 failed, 0 not rated, 0 errored"));
   CHECK_THAT(ReadFile(root / "out_after/results.json"),
              Contains("corridors/data/user/kajzer1997_shear_40kmh_impactor_acceleration.csv"));
 }
