@@ -15,13 +15,6 @@ namespace {
 using validation::CaseResult;
 using validation::CaseStatus;
 
-constexpr GradeClass kClasses[] = {GradeClass::kExcellent,
-                                   GradeClass::kGood,
-                                   GradeClass::kFair,
-                                   GradeClass::kPoor,
-                                   GradeClass::kNotRated,
-                                   GradeClass::kErrored};
-
 // Okabe-Ito colours; every count is also written as a number, so colour is never the only cue.
 constexpr const char* kStyle = R"(
 body{font-family:system-ui,-apple-system,"Segoe UI",sans-serif;margin:2em auto;max-width:1200px;color:#222;padding:0 1em}
@@ -45,7 +38,7 @@ svg.spark{vertical-align:middle}
 
 std::string CountsCells(const GradeCounts& c) {
   std::string h;
-  for (GradeClass g : kClasses) {
+  for (GradeClass g : kGradeClasses) {
     const int n = c.Of(g);
     h += fmt::format("<td class=\"n{}\">{}</td>", n ? std::string(" ") + GradeClassCss(g) : "", n);
   }
@@ -55,7 +48,7 @@ std::string CountsCells(const GradeCounts& c) {
                    ScoreText(c.score));
   // a stacked bar, with each part's count in its hover title
   h += "<td><div class=\"bar\">";
-  for (GradeClass g : kClasses) {
+  for (GradeClass g : kGradeClasses) {
     const int n = c.Of(g);
     if (n == 0) continue;
     h += fmt::format("<span class=\"{}\" style=\"width:{:.1f}%\" title=\"{} {}\"></span>",
@@ -78,7 +71,7 @@ std::string OverviewHtml(const RunResult& run) {
       o.all.counts.total() - o.all.counts.not_rated - o.all.counts.errored,
       o.all.counts.total());
   h += "<table class=\"overview\"><tr><th>body region</th><th>subjects</th>";
-  for (GradeClass g : kClasses) h += fmt::format("<th>{}</th>", GradeClassName(g));
+  for (GradeClass g : kGradeClasses) h += fmt::format("<th>{}</th>", GradeClassName(g));
   h += "<th>tests</th><th>below threshold</th><th>mean score</th><th>grades</th></tr>\n";
   auto row = [&](const OverviewRow& r,
                  const std::string& region,

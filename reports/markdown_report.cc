@@ -14,13 +14,6 @@ namespace {
 using validation::CaseResult;
 using validation::CaseStatus;
 
-constexpr GradeClass kClasses[] = {GradeClass::kExcellent,
-                                   GradeClass::kGood,
-                                   GradeClass::kFair,
-                                   GradeClass::kPoor,
-                                   GradeClass::kNotRated,
-                                   GradeClass::kErrored};
-
 // Text in a table cell or on one line: no pipes, no line breaks, no HTML.
 std::string Cell(const std::string& text) {
   std::string out;
@@ -45,7 +38,7 @@ std::string CountsRow(const std::string& region,
                       const std::string& subjects,
                       const GradeCounts& c) {
   std::string row = fmt::format("| {} | {} |", Cell(region), Cell(subjects));
-  for (GradeClass g : kClasses) row += fmt::format(" {} |", c.Of(g));
+  for (GradeClass g : kGradeClasses) row += fmt::format(" {} |", c.Of(g));
   return row + fmt::format(" {} | {} | {} |\n", c.total(), c.below_threshold, ScoreText(c.score));
 }
 
@@ -59,9 +52,9 @@ std::string OverviewSection(const RunResult& run) {
       o.all.counts.total() - o.all.counts.not_rated - o.all.counts.errored,
       o.all.counts.total());
   md += "| body region | subjects |";
-  for (GradeClass g : kClasses) md += fmt::format(" {} |", GradeClassName(g));
+  for (GradeClass g : kGradeClasses) md += fmt::format(" {} |", GradeClassName(g));
   md += " tests | below threshold | mean score |\n|---|---|";
-  for (size_t i = 0; i < std::size(kClasses); ++i) md += "--:|";
+  for (size_t i = 0; i < std::size(kGradeClasses); ++i) md += "--:|";
   md += "--:|--:|--:|\n";
   for (const auto& r : o.rows) md += CountsRow(r.body_region, r.subject_type, r.counts);
   if (o.rows.size() > 1) {

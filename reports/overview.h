@@ -20,6 +20,13 @@ namespace biofid::reports {
 
 // What a test counts as in the overview.
 enum class GradeClass { kExcellent, kGood, kFair, kPoor, kNotRated, kErrored };
+// Every class in the order the overview tables list them, best first.
+inline constexpr GradeClass kGradeClasses[] = {GradeClass::kExcellent,
+                                               GradeClass::kGood,
+                                               GradeClass::kFair,
+                                               GradeClass::kPoor,
+                                               GradeClass::kNotRated,
+                                               GradeClass::kErrored};
 GradeClass ClassOf(const validation::CaseResult& test);
 const char* GradeClassName(GradeClass g);  // "excellent", ..., "not rated", "errored"
 const char* GradeClassCss(GradeClass g);   // CSS class: "g-excellent", ...
