@@ -24,8 +24,9 @@ struct ParameterValue {
 
 struct RunResult {
   int schema_version = kResultsSchemaVersion;
-  std::string run_id;  // unique per run (MakeRunId); empty in files written before it
-                       // existed. The history and the report's trends match runs by it.
+  // unique per run (MakeRunId); empty in files written before it existed. The history and the
+  // report's trends match runs by it.
+  std::string run_id;
   std::string biofid_version;
   std::string commit;
   std::string created;        // ISO 8601 UTC

@@ -5,19 +5,6 @@
 #include "validation/experiments/part_experiments.h"
 
 namespace biofid::validation {
-namespace {
-
-class HubImpactOnPart final : public PartExperiment<HubImpactOnPart> {
- public:
-  using PartExperiment::PartExperiment;
-  template <class T>
-  solver::SimulationStatus Run(const solver::Parameters<T>& p, solver::Trace<T>* trace) const {
-    return SimulatePart(p, trace);
-  }
-};
-
-}  // namespace
-
 std::unique_ptr<Experiment> MakeHubImpactOnPart(const TestCase& test,
                                                 const solver::BodyModel& body,
                                                 Diagnostics* diag) {
@@ -39,7 +26,7 @@ std::unique_ptr<Experiment> MakeHubImpactOnPart(const TestCase& test,
   if (!ok) return nullptr;
   solver::SimulateOptions options = part->model().simulation;
   options.duration = s.duration;
-  return std::make_unique<HubImpactOnPart>(std::move(part), options);
+  return std::make_unique<SimulatedPart>(std::move(part), options);
 }
 
 }  // namespace biofid::validation

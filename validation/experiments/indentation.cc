@@ -11,15 +11,6 @@ namespace {
 
 constexpr int kSamples = 200;  // over the indentation: 0.1 mm apart at 20 mm depth
 
-class Indentation final : public PartExperiment<Indentation> {
- public:
-  using PartExperiment::PartExperiment;
-  template <class T>
-  solver::SimulationStatus Run(const solver::Parameters<T>& p, solver::Trace<T>* trace) const {
-    return SimulatePart(p, trace);
-  }
-};
-
 }  // namespace
 
 std::unique_ptr<Experiment> MakeIndentation(const TestCase& test,
@@ -57,7 +48,7 @@ std::unique_ptr<Experiment> MakeIndentation(const TestCase& test,
   solver::SimulateOptions options = m.simulation;
   options.duration = s.depth / s.rate;
   options.output_interval = OutputInterval(options.duration, options.step, kSamples);
-  return std::make_unique<Indentation>(std::move(part), options);
+  return std::make_unique<SimulatedPart>(std::move(part), options);
 }
 
 }  // namespace biofid::validation

@@ -1,8 +1,8 @@
 // The experiments that run a catalog setup on a multibody or beam part of the body model
 // (validation/experiments/part_model.h). One file per setup kind:
 //
-//   hub_impact           on a lumped multibody part (Viano 1989 lateral pendulum)
-//   hub_impact_part.cc table_top            on a table-top thorax part (Kent 2004) table_top.cc
+//   hub_impact           on a lumped multibody part (Viano 1989)     hub_impact_part.cc
+//   table_top            on a table-top thorax part (Kent 2004)                    table_top.cc
 //   three_point_bending  on a beam part (Yamada 1970, Ivarsson 2009)               bending.cc
 //   four_point_bending   on a symmetric half-beam part (Harden 2021)               bending.cc
 //   knee_impact          on the knee part (Kajzer 1997/1999)                       knee_impact.cc
@@ -72,6 +72,16 @@ class PartExperiment : public Experiment {
 
   std::unique_ptr<PartModel> part_;
   solver::SimulateOptions options_;
+};
+
+// A setup that needs nothing after the simulation: the part's outputs are the test's channels.
+class SimulatedPart final : public PartExperiment<SimulatedPart> {
+ public:
+  using PartExperiment::PartExperiment;
+  template <class T>
+  solver::SimulationStatus Run(const solver::Parameters<T>& p, solver::Trace<T>* trace) const {
+    return SimulatePart(p, trace);
+  }
 };
 
 }  // namespace biofid::validation

@@ -15,8 +15,8 @@
 // Limits: HIC15 700, HIC36 1000 (FMVSS 208, 50th male).
 //
 // BrIC (Takhounts et al. 2013, Stapp Car Crash J. 57, "Development of brain injury criteria"):
-//   BrIC = sqrt((wx_max/66.25)^2 + (wy_max/56.45)^2 + (wz_max/42.87)^2), w_max = max |w_i(t)|
-//   [rad/s]
+//   BrIC = sqrt((wx_max/66.25)^2 + (wy_max/56.45)^2 + (wz_max/42.87)^2)
+//   w_max = max |w_i(t)| in rad/s
 // Risk functions (MPS-based, Weibull, Takhounts et al. 2013 as used in NHTSA's 2015 NCAP RFC):
 //   AIS1+: 1 - exp(-(BrIC/0.120)^2.84);  AISk+: 1 - exp(-((BrIC - 0.523)/s_k)^1.8) with
 //   s_2 = 0.324, s_3 = 0.531, s_4 = 0.647, s_5 = 0.711 (0 below BrIC 0.523).

@@ -12,12 +12,12 @@
 // Viscous criterion (Lau and Viano 1986, "The viscous criterion", SAE 861882; the form of
 // ECE R94 Annex 4 and Euro NCAP):
 //   VC(t) = s * V(t) * C(t),  C = D / b,  V = dD/dt
-// with V by the 5-point formula of ECE R94: V(t) = (8 (D(t+h) - D(t-h)) - (D(t+2h) - D(t-2h))) /
-// (12 h) on uniformly sampled D (the two first and last samples have no V and are skipped).
-// Defaults: Hybrid III 50th male, s = 1.3, b = 0.229 m (ECE R94). VC_max is reported in m/s. Limit:
-// 1.0 m/s (ECE R94; Lau and Viano: VC = 1.0 m/s ~ 25 % risk of AIS4+ thoracic injury).
-// No risk curve is given: the published logistic curves vary with the test mode and were not
-// available to us in a checked form.
+// with V by the 5-point formula of ECE R94 on uniformly sampled D
+//   V(t) = (8 (D(t+h) - D(t-h)) - (D(t+2h) - D(t-2h))) / (12 h)
+// (the two first and last samples have no V and are skipped). Defaults: Hybrid III 50th male,
+// s = 1.3, b = 0.229 m (ECE R94). VC_max is reported in m/s. Limit: 1.0 m/s (ECE R94; Lau and
+// Viano: VC = 1.0 m/s ~ 25 % risk of AIS4+ thoracic injury). No risk curve is given: the published
+// logistic curves vary with the test mode and were not available to us in a checked form.
 #pragma once
 
 #include "core/signal.h"

@@ -7,8 +7,9 @@
 //
 //   wd = 2 pi CFC 2.0775,   wa = tan(wd T / 2)              T = sampling interval [s]
 //   a0 = wa^2 / (1 + sqrt2 wa + wa^2),   a1 = 2 a0,   a2 = a0
-//   b1 = -2 (wa^2 - 1) / (1 + sqrt2 wa + wa^2),   b2 = (-1 + sqrt2 wa - wa^2) / (1 + sqrt2 wa +
-//   wa^2) y[t] = a0 x[t] + a1 x[t-1] + a2 x[t-2] + b1 y[t-1] + b2 y[t-2]
+//   b1 = -2 (wa^2 - 1) / (1 + sqrt2 wa + wa^2)
+//   b2 = (-1 + sqrt2 wa - wa^2) / (1 + sqrt2 wa + wa^2)
+//   y[t] = a0 x[t] + a1 x[t-1] + a2 x[t-2] + b1 y[t-1] + b2 y[t-2]
 //
 // The gain of the forward-backward pair is G(f) = 1 / (1 + (tan(pi f T) / wa)^4): exactly 1/2
 // (-6.02 dB) at the design frequency 2.0775 CFC, about -3 dB at 1.667 CFC (J211's F_N) and

@@ -6,13 +6,15 @@
 // G_V 0.5, G_G 0.25, G_P 0.25, G_2 0.5, WF_NORM YES, Y_NORM extremum, MIN_NORM 0).
 //
 //   Y = max(max|T|, min_norm) over the interval;  sigma(t) = band half-width or specimen SD
-//   (0 for a signal reference);  d_i(t) = a_0 Y + a_sigma sigma(t),  d_o(t) = b_0 Y + b_sigma
-//   sigma(t) Z  = mean of 1 (|T-C| <= d_i), 0 (|T-C| >= d_o), ((d_o - |T-C|)/(d_o - d_i))^K between
+//   (0 for a signal reference)
+//   d_i(t) = a_0 Y + a_sigma sigma(t),  d_o(t) = b_0 Y + b_sigma sigma(t)
+//   Z  = mean of 1 (|T-C| <= d_i), 0 (|T-C| >= d_o), ((d_o - |T-C|)/(d_o - d_i))^K between
 //   K(delta) = sum T_i C_{i+delta} / sqrt(sum T_i^2 sum C_{i+delta}^2) over the overlap, for
 //              |delta| <= (1 - int_min) N samples; delta* = argmax (ties: smaller |delta|,
 //              then the candidate-late shift)
-//   E_P = 1 if |delta*| <= d_min N, 0 if >= d_max N, else ((d_max N - |delta*|)/((d_max - d_min)
-//   N))^k_p E_G = (min(A_T, A_C) / max(A_T, A_C))^k_g,  A = sum of squares over the shifted overlap
+//   E_P = 1 if |delta*| <= d_min N, 0 if >= d_max N,
+//         else ((d_max N - |delta*|) / ((d_max - d_min) N))^k_p
+//   E_G = (min(A_T, A_C) / max(A_T, A_C))^k_g,  A = sum of squares over the shifted overlap
 //   E_V = ((1 + K(delta*)) / 2)^k_v
 //   CC  = (g_v E_V + g_g E_G + g_p E_P) / (g_v + g_g + g_p)   (weights normalised: WF_NORM)
 //   CORA = (g_1 Z + g_2 CC) / (g_1 + g_2)
