@@ -16,15 +16,6 @@ constexpr double kG = 9.80665;  // m/s^2 per g (SAE J211)
 // 2e9 window evaluations is ~10 s: far more than 10 kHz data of any crash (1 s x 360 per window).
 constexpr double kMaxPairs = 2e9;
 
-void RequireDimension(const Signal& s, Dimension d, const char* what) {
-  if (s.dimension == d) return;
-  ThrowInputError(
-      {.file = s.name,
-       .key = what,
-       .value = s.dimension.Name(),
-       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
-}
-
 // Exact integral of the piecewise-linear a from t[0] to any time.
 class PiecewiseLinear {
  public:

@@ -12,15 +12,6 @@
 namespace biofid::validation::injury {
 namespace {
 
-void RequireDimension(const Signal& s, Dimension d, const char* what) {
-  if (s.dimension == d) return;
-  ThrowInputError(
-      {.file = s.name,
-       .key = what,
-       .value = s.dimension.Name(),
-       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
-}
-
 void RequireTibiaInputs(const Signal& f, const Signal& mx, const Signal& my) {
   RequireValidSignal(f, "tibia axial force", 1);
   RequireValidSignal(mx, "tibia moment x", 1);

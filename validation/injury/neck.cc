@@ -9,19 +9,6 @@
 #include "validation/processing/signal_checks.h"
 
 namespace biofid::validation::injury {
-namespace {
-
-void RequireDimension(const Signal& s, Dimension d, const char* what) {
-  if (s.dimension == d) return;
-  ThrowInputError(
-      {.file = s.name,
-       .key = what,
-       .value = s.dimension.Name(),
-       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
-}
-
-}  // namespace
-
 CriterionResult CalcNij(const Signal& fz, const Signal& my, const NijIntercepts& c) {
   RequireValidSignal(fz, "neck axial force", 1);
   RequireValidSignal(my, "neck moment", 1);

@@ -13,15 +13,6 @@ namespace {
 
 constexpr double kG = 9.80665;
 
-void RequireDimension(const Signal& s, Dimension d, const char* what) {
-  if (s.dimension == d) return;
-  ThrowInputError(
-      {.file = s.name,
-       .key = what,
-       .value = s.dimension.Name(),
-       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
-}
-
 // Time the piecewise-linear signal spends above `level`.
 double TimeAbove(const Signal& s, double level) {
   double total = 0;

@@ -33,6 +33,15 @@ double RequireUniformStep(const Signal& s, const std::string& role) {
   return dt;
 }
 
+void RequireDimension(const Signal& s, Dimension d, const char* what) {
+  if (s.dimension == d) return;
+  ThrowInputError(
+      {.file = s.name,
+       .key = what,
+       .value = s.dimension.Name(),
+       .rule = fmt::format("mismatched units: must be a {} ({})", d.Name(), d.SiUnit())});
+}
+
 void RequireSameDimension(const Signal& a, const Signal& b) {
   if (a.dimension == b.dimension) return;
   ThrowInputError({.file = b.name,

@@ -24,4 +24,7 @@ double RequireUniformStep(const Signal& s, const std::string& role);
 // Throws when the two dimensions differ ("mismatched units").
 void RequireSameDimension(const Signal& a, const Signal& b);
 
+// Throws when `s` is not of dimension `d` ("mismatched units"); `what` names its role.
+void RequireDimension(const Signal& s, Dimension d, const char* what);
+
 }  // namespace biofid::validation
