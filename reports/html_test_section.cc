@@ -12,20 +12,6 @@ namespace {
 using validation::CaseResult;
 using validation::CaseStatus;
 
-const char* StatusClass(CaseStatus s) {
-  switch (s) {
-    case CaseStatus::kPassed:
-      return "passed";
-    case CaseStatus::kFailed:
-      return "failed";
-    case CaseStatus::kNotRated:
-      return "notrated";
-    case CaseStatus::kErrored:
-      return "errored";
-  }
-  return "";
-}
-
 std::string GradeBadge(double score) {
   const char* g = validation::GradeOf(score);
   return fmt::format("<span class=\"grade g-{0}\">{0}</span>", g);
@@ -188,11 +174,10 @@ std::string RenderHtmlTestSection(const CaseResult& t,
                                   const std::string& run_id) {
   std::string h = fmt::format(
       "<section class=\"test\" id=\"test-{0}\" data-status=\"{2}\">\n<h2>{1} <span class=\"badge "
-      "{2}\">{3}</span>{4}</h2>\n",
+      "{2}\">{2}</span>{3}</h2>\n",
       EscapeXml(t.id),
       EscapeXml(t.title),
-      StatusClass(t.status),
-      validation::StatusName(t.status),
+      validation::StatusName(t.status),  // also its CSS class
       t.score ? " " + GradeBadge(*t.score) : "");
   h += fmt::format(
       "<p class=\"meta\"><code>{}</code> · {} · {} · model part <code>{}</code> ({}) · "
