@@ -104,11 +104,40 @@ CorridorTerm::CorridorTerm(const corridors::Corridor& corridor,
     num_residuals_ = 1;
     description_ =
         fmt::format("peak of {} against {:.4g} +- {:.4g} (SI)", y_channel_, pk->mean, pk->sd);
+  } else if (options_.kind == TermKind::kPeak) {
+    MakeSpecimenPeaks(std::get<corridors::SpecimenSet>(corridor.shape));
   } else {
     throw std::invalid_argument(
-        "a specimen set has no band to take residuals from: build a corridor from the specimens "
-        "(corridors/construction) or calibrate on a score (objective.kind: score)");
+        "a specimen set has no band to take residuals from: compare its peaks (residuals: "
+        "peak), build a corridor from the specimens (corridors/construction) or calibrate on a "
+        "score (objective.kind: score)");
   }
+}
+
+void CorridorTerm::MakeSpecimenPeaks(const corridors::SpecimenSet& set) {
+  if (!set.time_history || set.curves.size() < 2) {
+    throw std::invalid_argument("peaks of specimens need at least 2 specimen time histories");
+  }
+  // the specimens' largest y: their mean, and their sample SD as the half-width (as the peak
+  // rating's range mean -+ 1 SD, validation/ratings/peak.h)
+  std::vector<double> peaks;
+  for (const Curve& c : set.curves) {
+    if (c.y.empty()) throw std::invalid_argument("specimen '" + c.name + "' has no samples");
+    peaks.push_back(MaxY(c));
+  }
+  const double n = static_cast<double>(peaks.size());
+  double mean = 0, ss = 0;
+  for (double v : peaks) mean += v / n;
+  for (double v : peaks) ss += (v - mean) * (v - mean);
+  const double sd = std::sqrt(ss / (n - 1));
+  PeakTargetOf(mean - sd, mean + sd, &peak_y_, &peak_y_half_);
+  shape_ = Shape::kSpecimenPeaks;
+  num_residuals_ = 1;
+  description_ = fmt::format("peak {} against the {} specimens' peaks, {:.4g} +- {:.4g} (SI)",
+                             y_channel_,
+                             set.curves.size(),
+                             peak_y_,
+                             peak_y_half_);
 }
 
 void CorridorTerm::MakeXy(const corridors::XyBand& band) {

@@ -17,13 +17,15 @@
 //  - peak (kind: peak, or a peak corridor): the peak of the response (largest y; for a
 //    peak_target corridor the sample of largest |y|) against the target: for a band, the
 //    middle of [max lower, max upper] with half of that range as h (at least 5 % of the
-//    target); for an xy_band the peak x as well; for a peak_target, mean and SD.
+//    target); for an xy_band the peak x as well; for a peak_target, mean and SD; for a
+//    specimen set (time histories), the mean of the specimens' peaks with their sample SD as h
+//    (at least 5 % of the mean).
 // With `inner_band` = b > 0, a residual whose normalised size ρ is at most b counts zero and
 // larger ones count ρ - b (radially for the x-y 2-vectors): a response inside the inner band
 // is a perfect fit. The squared norm stays continuously differentiable.
 //
-// Specimen sets have no band and are refused here: build a corridor from them
-// (corridors/construction) or calibrate on a score.
+// Specimen sets have no band: outside peak terms they are refused here (build a corridor from
+// them, corridors/construction, or calibrate on a score).
 //
 //   CorridorTerm term(corridor, "chest_deflection", "impactor_force", {.points = 100});
 //   term.Prepare(grid);                          // the processed time grid (time bands)
@@ -77,8 +79,9 @@ class CorridorTerm {
                      std::string* why) const;
 
  private:
-  enum class Shape { kTimeBand, kXyBand, kPeakTarget };
+  enum class Shape { kTimeBand, kXyBand, kPeakTarget, kSpecimenPeaks };
   void MakeXy(const corridors::XyBand& band);
+  void MakeSpecimenPeaks(const corridors::SpecimenSet& set);
   void MakeTime(const corridors::TimeBand& band);
 
   Shape shape_ = Shape::kTimeBand;

@@ -48,7 +48,9 @@ Objective::Objective(const Problem& problem, const validation::Catalog& catalog)
                          .fix = "start from other values (initial:, start_from:)"});
       }
       for (const CorridorUse& c : use.corridors) {
-        CorridorTerm term(*c.corridor, c.x, c.y, problem_.terms);
+        TermOptions options = problem_.terms;
+        options.kind = c.kind;
+        CorridorTerm term(*c.corridor, c.x, c.y, options);
         const auto y = ProcessTraceChannel(trace, c.y, use.test->spec.processing);
         try {
           term.Prepare(y.time);

@@ -45,6 +45,7 @@ struct CorridorUse {
   const corridors::Corridor* corridor = nullptr;
   std::string x, y;  // channels ("time" for x of a time history)
   double weight = 1;
+  TermKind kind = TermKind::kCorridor;  // the whole curve or its peak (least squares, peak)
 };
 
 struct TestUse {
@@ -74,7 +75,7 @@ struct Problem {
   std::vector<TestUse> tests;
   std::vector<const validation::LoadedTestCase*> held_out;
   ObjectiveKind objective = ObjectiveKind::kLeastSquares;
-  TermOptions terms;
+  TermOptions terms;  // its kind is the default of every corridor's (CorridorUse::kind)
   ScoreObjectiveFile score;
   std::string backend;  // "ceres" or "nlopt"
   CeresFile ceres;      // defaults when not given

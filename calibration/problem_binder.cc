@@ -395,9 +395,23 @@ class Binder {
                             loaded ? loaded->unavailable : ""));
           continue;
         }
+        TermOptions terms = p->terms;
+        if (c.residuals) {
+          if (p->objective == ObjectiveKind::kScore) {
+            std::vector<std::string> rwhere = cwhere;
+            rwhere.back() = "residuals";
+            diag_->Add(at_.At(rwhere,
+                              ckey + ".residuals",
+                              *c.residuals,
+                              "is for least-squares objectives, the objective is a score",
+                              "remove residuals:, or use objective.kind: corridor_least_squares"));
+            continue;
+          }
+          terms.kind = *c.residuals == "peak" ? TermKind::kPeak : TermKind::kCorridor;
+        }
         if (p->objective != ObjectiveKind::kScore) {
           try {
-            CorridorTerm probe(*loaded->corridor, spec->x, spec->y, p->terms);
+            CorridorTerm probe(*loaded->corridor, spec->x, spec->y, terms);
           } catch (const std::invalid_argument& e) {
             diag_->Add(at_.At(
                 cwhere,
@@ -411,7 +425,8 @@ class Binder {
                                  .corridor = &*loaded->corridor,
                                  .x = spec->x,
                                  .y = spec->y,
-                                 .weight = c.weight});
+                                 .weight = c.weight,
+                                 .kind = terms.kind});
       }
       if (diag_->size() > errors_before) continue;  // reported above
       if (use.corridors.empty() && p->objective != ObjectiveKind::kScore) {

@@ -68,12 +68,19 @@ struct ParameterFile {
 struct CorridorUseFile {
   std::string id;
   double weight = 1.0;
+  std::optional<std::string> residuals;  // default: as objective.kind says
   template <class A>
   void Serialize(A* a) {
     a->Visit("id", &id, {.doc = "a corridor id of the test case", .non_empty = true});
     a->Visit("weight",
              &weight,
              {.doc = "weight of this corridor within the test", .optional = true, .gt = 0.0});
+    a->Visit("residuals",
+             &residuals,
+             {.doc = "how this corridor enters a least-squares objective: corridor (the whole "
+                     "curve) or peak (its peak only; a specimen set only so); default: as "
+                     "objective.kind says",
+              .one_of = {"corridor", "peak"}});
   }
 };
 

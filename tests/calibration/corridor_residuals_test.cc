@@ -83,6 +83,31 @@ TEST_CASE("peak residuals compare the largest value with the band's peak range")
   }
 }
 
+TEST_CASE("a specimen set's peak term is the mean of the specimens' peaks over their sample SD") {
+  // peaks 300, 500, 400: mean 400, sample SD 100
+  const corridors::Corridor c{
+      .id = "s",
+      .x_dimension = Dimension::Time(),
+      .y_dimension = Dimension::Force(),
+      .shape = corridors::SpecimenSet{.curves = {TimeCurve({0, 1, 2}, {0, 300, 100}),
+                                                 TimeCurve({0, 1, 2}, {0, 200, 500}),
+                                                 TimeCurve({0, 1, 2}, {400, 0, 0})},
+                                      .time_history = true}};
+  CorridorTerm term(c, "time", "f", {.kind = TermKind::kPeak});
+  REQUIRE(term.num_residuals() == 1);
+  ProcessedSignal<double> y{.time = {0, 1, 2}, .value = {0, 650, 10}};
+  double r = 0;
+  std::string why;
+  REQUIRE(term.CalcResiduals<double>(nullptr, y, &r, &why));
+  CHECK(r == Approx((650.0 - 400.0) / 100.0));
+  SECTION("one specimen has no SD") {
+    corridors::Corridor one = c;
+    std::get<corridors::SpecimenSet>(one.shape).curves.resize(1);
+    CHECK_THROWS_WITH(CorridorTerm(one, "time", "f", {.kind = TermKind::kPeak}),
+                      Contains("at least 2"));
+  }
+}
+
 TEST_CASE("corridors without a band are refused with the reason") {
   const corridors::Corridor specimens{.id = "s",
                                       .x_dimension = Dimension::Length(),

@@ -211,12 +211,40 @@ TEST_CASE("bad problems are refused with file:line, key, value and rule") {
                      Contains("specimen set has no band"));
     }
   }
+  SECTION("per-corridor residuals with a score objective") {
+    const std::string e = ErrorOf(
+        Replace(std::string(kValid) + "objective: {kind: score}\noptimizer: {backend: nlopt}\n",
+                "corridors: [{id: force_deflection}]",
+                "corridors: [{id: force_deflection, residuals: peak}]"));
+    CHECK_THAT(e,
+               Contains("problem.yaml:9:") &&
+                   Contains("corridors.force_deflection.residuals = \"peak\"") &&
+                   Contains("least-squares objectives"));
+  }
   SECTION("every problem at once") {
     const std::string e = ErrorOf(Replace(Replace(kValid, "thorax/stiffness,", "thorax/stifness,"),
                                           "test: lebarbe2012_hub_6.7ms",
                                           "test: nope"));
     CHECK_THAT(e, Contains("stifness") && Contains("nope"));
   }
+}
+
+TEST_CASE("residuals: peak makes one corridor a peak term in a least-squares problem") {
+  const Problem p = LoadProblemFromString(
+      Replace(Replace(kValid,
+                      "corridors: [{id: force_deflection}]",
+                      "corridors: [{id: force_deflection, residuals: peak}]"),
+              "  - {test: lebarbe2012_hub_6.7ms}\n",
+              "  - {test: lebarbe2012_hub_6.7ms}\n"
+              "  - {test: ivarsson2009_femur_bending, corridors: [{id: impactor_force, residuals: "
+              "peak}]}\n"),
+      "problem.yaml",
+      Catalog());
+  REQUIRE(p.tests.size() == 3);
+  CHECK(p.objective == ObjectiveKind::kLeastSquares);
+  CHECK(p.tests[0].corridors[0].kind == TermKind::kPeak);
+  CHECK(p.tests[1].corridors[0].kind == TermKind::kCorridor);  // the objective's default
+  CHECK(p.tests[2].corridors[0].kind == TermKind::kPeak);      // a specimen set's peaks
 }
 
 TEST_CASE("a held-out pattern holds out every other test") {
