@@ -7,19 +7,21 @@
 #   thorax/stiffness                142.585 lb/in    123 lb/in        150 lb/in            [10, 2000] lb/in
 #   thorax/damping                  2.545 lb*s/in 1.22 lb*s/in        3 lb*s/in           [0.1, 50] lb*s/in
 #   thorax/spine_mass                  23.0225 kg      15.8 kg          27.2 kg                  [5, 60] kg
+#   bone/yield_stress                 114.176 MPa     35.2 MPa         95.4 MPa               [40, 250] MPa
 #
 # correlation:
-#   thorax/skin_stiffness         1.000 -0.073 -0.211  0.042
-#   thorax/stiffness             -0.073  1.000 -0.354 -0.370
-#   thorax/damping               -0.211 -0.354  1.000  0.467
-#   thorax/spine_mass             0.042 -0.370  0.467  1.000
+#   thorax/skin_stiffness         1.000 -0.073 -0.211  0.042  0.000
+#   thorax/stiffness             -0.073  1.000 -0.354 -0.370  0.000
+#   thorax/damping               -0.211 -0.354  1.000  0.467  0.000
+#   thorax/spine_mass             0.042 -0.370  0.467  1.000  0.000
+#   bone/yield_stress             0.000  0.000  0.000  0.000  1.000
 #
 # scores (validation::Runner, as `biofid run` reports them):
 #   test                         role       before   after    gate  status after
 #   lebarbe2012_hub_4.3ms        fitted      0.998   0.997    0.50  passed
 #   lebarbe2012_hub_6.7ms        fitted      0.726   0.983    0.50  passed
-#   harden2021_tibia_lateral_bending held out    0.309   0.309    0.30  passed
-#   ivarsson2009_femur_bending   held out    1.000   1.000    0.80  passed
+#   ivarsson2009_femur_bending   fitted      1.000   1.000    0.80  passed
+#   harden2021_tibia_lateral_bending held out    0.309   0.292    0.30  failed
 #   iwamoto2009_biceps_indentation_0.16pct held out        -       -    0.50  not_rated
 #   iwamoto2009_biceps_indentation_5pct held out        -       -    0.50  not_rated
 #   kajzer1997_knee_bending_40kmh held out        -       -    0.50  not_rated
@@ -44,14 +46,16 @@
 name: am50-calibrated
 body_model: am50
 origin: |
-  biofid calibrate calibration/problems/am50_default.yaml (problem 'am50-calibrated', file hash 6114826a18a640de) at commit 50d5f38d30c24979fe158bf8fbbf834825f2cec8; ceres levenberg_marquardt (autodiff), cost 1.66886 -> 0.53142, Function tolerance reached. |cost_change|/cost: 4.178327e-15 <= 1.000000e-14 (11 residual and 11 Jacobian evaluations, 11 successful and 0 unsuccessful steps); start values: am50 defaults; fitted (score before -> after): lebarbe2012_hub_4.3ms 0.998 -> 0.997, lebarbe2012_hub_6.7ms 0.726 -> 0.983; held out: harden2021_tibia_lateral_bending 0.309 -> 0.309, ivarsson2009_femur_bending 1.000 -> 1.000, iwamoto2009_biceps_indentation_0.16pct - -> -, iwamoto2009_biceps_indentation_5pct - -> -, kajzer1997_knee_bending_40kmh - -> -, kajzer1997_knee_shear_40kmh - -> -, kajzer1999_knee_bending_20kmh - -> -, kajzer1999_knee_shear_20kmh - -> -, kent2004_tabletop_belt 0.883 -> 0.416, kent2004_tabletop_double_belt 0.215 -> 0.427, kent2004_tabletop_hub 0.547 -> 0.354, kroell1971_hub_16mph 0.553 -> 0.790, viano1989_lateral_abdomen_4.8ms 0.475 -> 0.475, viano1989_lateral_abdomen_6.8ms 0.770 -> 0.770, viano1989_lateral_abdomen_9.4ms 0.803 -> 0.803, viano1989_lateral_pelvis_5.2ms 0.397 -> 0.397, viano1989_lateral_pelvis_9.8ms 0.316 -> 0.316, viano1989_lateral_thorax_4.4ms 0.584 -> 0.584, viano1989_lateral_thorax_6.5ms 0.818 -> 0.818, viano1989_lateral_thorax_9.5ms 0.783 -> 0.783, yamada1970_femur_bending - -> -, yamada1970_fibula_bending - -> -, yamada1970_tibia_bending - -> -
+  biofid calibrate calibration/problems/am50_default.yaml (problem 'am50-calibrated', file hash 4ded44f3716d8d8f) at commit 52c79fa5b5f543b0b457cdbc90ec79caa0807756; ceres levenberg_marquardt (autodiff), cost 1.8673 -> 0.53142, Function tolerance reached. |cost_change|/cost: 1.044582e-15 <= 1.000000e-14 (12 residual and 12 Jacobian evaluations, 12 successful and 0 unsuccessful steps); start values: am50 defaults; fitted (score before -> after): lebarbe2012_hub_4.3ms 0.998 -> 0.997, lebarbe2012_hub_6.7ms 0.726 -> 0.983, ivarsson2009_femur_bending 1.000 -> 1.000; held out: harden2021_tibia_lateral_bending 0.309 -> 0.292, iwamoto2009_biceps_indentation_0.16pct - -> -, iwamoto2009_biceps_indentation_5pct - -> -, kajzer1997_knee_bending_40kmh - -> -, kajzer1997_knee_shear_40kmh - -> -, kajzer1999_knee_bending_20kmh - -> -, kajzer1999_knee_shear_20kmh - -> -, kent2004_tabletop_belt 0.883 -> 0.416, kent2004_tabletop_double_belt 0.215 -> 0.427, kent2004_tabletop_hub 0.547 -> 0.354, kroell1971_hub_16mph 0.553 -> 0.790, viano1989_lateral_abdomen_4.8ms 0.475 -> 0.475, viano1989_lateral_abdomen_6.8ms 0.770 -> 0.770, viano1989_lateral_abdomen_9.4ms 0.803 -> 0.803, viano1989_lateral_pelvis_5.2ms 0.397 -> 0.397, viano1989_lateral_pelvis_9.8ms 0.316 -> 0.316, viano1989_lateral_thorax_4.4ms 0.584 -> 0.584, viano1989_lateral_thorax_6.5ms 0.818 -> 0.818, viano1989_lateral_thorax_9.5ms 0.783 -> 0.783, yamada1970_femur_bending - -> -, yamada1970_fibula_bending - -> -, yamada1970_tibia_bending - -> -
 values:
-  thorax/skin_stiffness: 1523.18354957 lb/in  # sd 840 lb/in (55 %)
-  thorax/stiffness: 142.585459841 lb/in  # sd 123 lb/in (86 %)
-  thorax/damping: 2.54500440092 lb*s/in  # sd 1.22 lb*s/in (48 %)
-  thorax/spine_mass: 23.0224921495 kg  # sd 15.8 kg (69 %)
+  thorax/skin_stiffness: 1523.18351337 lb/in  # sd 840 lb/in (55 %)
+  thorax/stiffness: 142.58545492 lb/in  # sd 123 lb/in (86 %)
+  thorax/damping: 2.54500447762 lb*s/in  # sd 1.22 lb*s/in (48 %)
+  thorax/spine_mass: 23.0224924354 kg  # sd 15.8 kg (69 %)
+  bone/yield_stress: 114.175689276 MPa  # sd 35.2 MPa (31 %)
 uncertainty:
-  thorax/skin_stiffness: 839.735642562 lb/in
-  thorax/stiffness: 122.957414007 lb/in
-  thorax/damping: 1.21657468743 lb*s/in
-  thorax/spine_mass: 15.8315240101 kg
+  thorax/skin_stiffness: 839.735649193 lb/in
+  thorax/stiffness: 122.957415908 lb/in
+  thorax/damping: 1.21657470825 lb*s/in
+  thorax/spine_mass: 15.8315243873 kg
+  bone/yield_stress: 35.2430617841 MPa

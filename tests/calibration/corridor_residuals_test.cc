@@ -215,5 +215,33 @@ tests:
   CHECK(worst <= 1e-6 * largest);
 }
 
+TEST_CASE("a peak term's Jet derivative through the beam FE matches central differences") {
+  // the femur's fracture force against Ivarsson's specimens, as the shipped default fits it
+  const validation::Catalog catalog = testing::LoadRealCatalog();
+  const Problem problem = LoadProblemFromString(R"(name: femur
+parameters:
+  - {path: bone/yield_stress}
+tests:
+  - {test: ivarsson2009_femur_bending, corridors: [{id: impactor_force, residuals: peak}]}
+)",
+                                                "femur.yaml",
+                                                catalog);
+  const Objective objective(problem, catalog);
+  REQUIRE(objective.block_size(0) == 1);
+  const double x = 1.1;  // 105 MPa
+  std::string why;
+  solver::Jet xj(x, 0), rj;
+  REQUIRE(objective.Residuals(0, &xj, &rj, &why));
+  const double h = 1e-6;  // truncation h^2 ~ 1e-12, round-off of the Newton solve 1e-12/h ~ 1e-6
+  double rp = 0, rm = 0;
+  const double xp = x + h, xm = x - h;
+  REQUIRE(objective.Residuals(0, &xp, &rp, &why));
+  REQUIRE(objective.Residuals(0, &xm, &rm, &why));
+  const double fd = (rp - rm) / (2 * h);
+  INFO("Jet " << rj.v[0] << ", central difference " << fd);
+  CHECK(std::abs(rj.v[0]) > 0.1);  // the fracture force moves with the yield stress
+  CHECK(rj.v[0] == Approx(fd).epsilon(1e-5));
+}
+
 }  // namespace
 }  // namespace biofid::calibration
