@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "reports/report_text.h"
+#include "reports/svg_plot.h"  // EscapeXml
 
 namespace biofid::reports {
 namespace {
@@ -17,30 +18,13 @@ using validation::CaseStatus;
 // control characters XML 1.0 forbids dropped.
 std::string Xml(const std::string& text) {
   std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\n':
-        out += "&#10;";
-        break;
-      case '\t':
-        out += "&#9;";
-        break;
-      default:
-        if (u >= 0x20 || c == '\r') out += c;
+  for (char c : EscapeXml(text)) {
+    if (c == '\n') {
+      out += "&#10;";
+    } else if (c == '\t') {
+      out += "&#9;";
+    } else if (static_cast<unsigned char>(c) >= 0x20 || c == '\r') {
+      out += c;
     }
   }
   return out;
