@@ -312,36 +312,41 @@ void History::UpdateTotals(int64_t run, const RunResult& result) {
       .Run();
 }
 
+// A fresh runs row for the run (an earlier copy of the same run, by uid, and its tests removed),
+// inside the caller's transaction; its totals are filled by UpdateTotals.
+int64_t History::InsertRunRow(const RunResult& header) {
+  const std::string uid = UidOf(header);
+  SqliteStatement find(*db_, "SELECT id FROM runs WHERE uid = ?");
+  find.Bind(1, uid);
+  if (find.Step()) {
+    const int64_t old = find.Int(0);
+    for (const char* sql : {"DELETE FROM rating_results WHERE run_id = ?",
+                            "DELETE FROM test_results WHERE run_id = ?",
+                            "DELETE FROM runs WHERE id = ?"}) {
+      SqliteStatement drop(*db_, sql);
+      drop.Bind(1, old).Run();
+    }
+  }
+  SqliteStatement insert(
+      *db_,
+      "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
+      "parameter_hash, rating_hash, wall_time_s, tests, passed, failed, not_rated, errored) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, '', 0, 0, 0, 0, 0, 0)");
+  insert.Bind(1, uid)
+      .Bind(2, header.created)
+      .Bind(3, header.commit)
+      .Bind(4, header.biofid_version)
+      .Bind(5, header.catalog)
+      .Bind(6, header.parameter_set)
+      .Bind(7, header.parameter_hash)
+      .Run();
+  return db_->LastInsertRowId();
+}
+
 int64_t History::BeginRun(const RunResult& header) {
   try {
     SqliteTransaction tx(db_.get());
-    const std::string uid = UidOf(header);
-    SqliteStatement find(*db_, "SELECT id FROM runs WHERE uid = ?");
-    find.Bind(1, uid);
-    if (find.Step()) {
-      const int64_t old = find.Int(0);
-      for (const char* table : {"rating_results", "test_results", "runs"}) {
-        SqliteStatement drop(*db_,
-                             fmt::format("DELETE FROM {} WHERE {} = ?",
-                                         table,
-                                         std::string(table) == "runs" ? "id" : "run_id"));
-        drop.Bind(1, old).Run();
-      }
-    }
-    SqliteStatement insert(
-        *db_,
-        "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
-        "parameter_hash, rating_hash, wall_time_s, tests, passed, failed, not_rated, errored) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?, '', 0, 0, 0, 0, 0, 0)");
-    insert.Bind(1, uid)
-        .Bind(2, header.created)
-        .Bind(3, header.commit)
-        .Bind(4, header.biofid_version)
-        .Bind(5, header.catalog)
-        .Bind(6, header.parameter_set)
-        .Bind(7, header.parameter_hash)
-        .Run();
-    const int64_t id = db_->LastInsertRowId();
+    const int64_t id = InsertRunRow(header);
     tx.Commit();
     return id;
   } catch (const SqliteError& e) {
@@ -381,36 +386,10 @@ void History::FinishRun(int64_t run, const RunResult& result) {
 }
 
 int64_t History::RecordRun(const RunResult& result) {
-  // One transaction for the whole import: begin's replacement of an earlier copy included.
+  // One transaction for the whole import, the replacement of an earlier copy included.
   try {
     SqliteTransaction tx(db_.get());
-    const std::string uid = UidOf(result);
-    {
-      SqliteStatement find(*db_, "SELECT id FROM runs WHERE uid = ?");
-      find.Bind(1, uid);
-      if (find.Step()) {
-        const int64_t old = find.Int(0);
-        for (const char* sql : {"DELETE FROM rating_results WHERE run_id = ?",
-                                "DELETE FROM test_results WHERE run_id = ?",
-                                "DELETE FROM runs WHERE id = ?"}) {
-          SqliteStatement drop(*db_, sql);
-          drop.Bind(1, old).Run();
-        }
-      }
-    }
-    SqliteStatement insert(
-        *db_,
-        "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
-        "parameter_hash, rating_hash) VALUES (?, ?, ?, ?, ?, ?, ?, '')");
-    insert.Bind(1, uid)
-        .Bind(2, result.created)
-        .Bind(3, result.commit)
-        .Bind(4, result.biofid_version)
-        .Bind(5, result.catalog)
-        .Bind(6, result.parameter_set)
-        .Bind(7, result.parameter_hash)
-        .Run();
-    const int64_t id = db_->LastInsertRowId();
+    const int64_t id = InsertRunRow(result);
     std::vector<const CaseResult*> all;
     for (const auto& t : result.tests) all.push_back(&t);
     InsertTests(id, all);

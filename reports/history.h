@@ -105,6 +105,7 @@ class History {
  private:
   [[noreturn]] void Rethrow(const SqliteError& e, const std::string& what) const;
   void CheckSchema(Mode mode);
+  int64_t InsertRunRow(const RunResult& header);
   void InsertTests(int64_t run, const std::vector<const validation::CaseResult*>& tests);
   void UpdateTotals(int64_t run, const RunResult& result);
 
