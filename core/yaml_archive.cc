@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/yaml_locator.h"
+
 namespace biofid {
 
 YamlReadArchive::YamlReadArchive(const YAML::Node& node,
@@ -157,10 +159,7 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name, Diag
     }
     return root;
   } catch (const YAML::Exception& e) {
-    diag->Add({.file = name,
-               .line = e.mark.line >= 0 ? e.mark.line + 1 : 0,
-               .column = e.mark.column >= 0 ? e.mark.column + 1 : 0,
-               .rule = "malformed YAML: " + e.msg});
+    diag->Add(DiagnosticAt(name, e.mark, "", "", "malformed YAML: " + e.msg));
     return YAML::Node(YAML::NodeType::Undefined);
   }
 }

@@ -26,7 +26,17 @@ Diagnostic YamlLocator::At(const std::vector<std::string>& path,
     node.reset(next);  // rebind: yaml-cpp's operator= would overwrite the node in the tree
     mark = node.Mark();
   }
-  return {.file = file_,
+  return DiagnosticAt(
+      file_, mark, std::move(key), std::move(value), std::move(rule), std::move(fix));
+}
+
+Diagnostic DiagnosticAt(const std::string& file,
+                        const YAML::Mark& mark,
+                        std::string key,
+                        std::string value,
+                        std::string rule,
+                        std::string fix) {
+  return {.file = file,
           .line = mark.line >= 0 ? mark.line + 1 : 0,
           .column = mark.column >= 0 ? mark.column + 1 : 0,
           .key = std::move(key),

@@ -35,6 +35,15 @@ class YamlLocator {
   std::string file_;
 };
 
+// A diagnostic at a YAML mark: yaml-cpp counts lines and columns from 0, diagnostics from 1
+// (0: unknown, as for a null mark).
+Diagnostic DiagnosticAt(const std::string& file,
+                        const YAML::Mark& mark,
+                        std::string key,
+                        std::string value,
+                        std::string rule,
+                        std::string fix = "");
+
 // "[i]", the sequence element of a locator path.
 std::string YamlIndex(size_t i);
 

@@ -5,6 +5,7 @@
 #include "core/diagnostics.h"
 #include "core/source_tree.h"
 #include "core/yaml_archive.h"
+#include "core/yaml_locator.h"
 #include "solver/model_loader.h"
 
 namespace biofid::solver {
@@ -60,20 +61,6 @@ struct BodyModelFile {
   }
 };
 
-Diagnostic At(const YAML::Node& node,
-              const std::string& file,
-              std::string key,
-              std::string value,
-              std::string rule) {
-  const YAML::Mark m = node.Mark();
-  return {.file = file,
-          .line = m.line >= 0 ? m.line + 1 : 0,
-          .column = m.column >= 0 ? m.column + 1 : 0,
-          .key = std::move(key),
-          .value = std::move(value),
-          .rule = std::move(rule)};
-}
-
 }  // namespace
 
 const std::vector<std::string>& KnownPartKinds() {
@@ -99,7 +86,7 @@ BodyModel LoadBodyModel(const std::filesystem::path& path) {
     const std::string key = "parameters." + param_path;
     const UnitParse unit = ParseUnit(e.unit);
     if (!unit.ok()) {
-      diag.Add(At(node["unit"], file, key + ".unit", e.unit, unit.error));
+      diag.Add(DiagnosticAt(file, node["unit"].Mark(), key + ".unit", e.unit, unit.error));
       continue;
     }
     const double f = unit.unit->factor;
@@ -112,9 +99,9 @@ BodyModel LoadBodyModel(const std::filesystem::path& path) {
                        .source = e.source,
                        .description = e.description};
     if (!(spec.lower <= spec.default_value && spec.default_value <= spec.upper)) {
-      diag.Add(At(
-          node["default"],
+      diag.Add(DiagnosticAt(
           file,
+          node["default"].Mark(),
           key + ".default",
           fmt::format("{}", e.default_value),
           fmt::format("must lie within [lower, upper] = [{}, {}] {}", e.lower, e.upper, e.unit)));
@@ -128,8 +115,8 @@ BodyModel LoadBodyModel(const std::filesystem::path& path) {
     const std::string key = "parts." + part;
     if (e.kind == "multibody") {
       if (e.model.empty()) {
-        diag.Add(
-            At(parts[part], file, key + ".model", "", "a multibody part needs its model file"));
+        diag.Add(DiagnosticAt(
+            file, parts[part].Mark(), key + ".model", "", "a multibody part needs its model file"));
       } else {
         std::filesystem::path resolved = path.parent_path() / e.model;
         if (!std::filesystem::exists(resolved)) resolved = ResolveDataPath(e.model);
@@ -141,11 +128,11 @@ BodyModel LoadBodyModel(const std::filesystem::path& path) {
         }
       }
     } else if (!e.model.empty()) {
-      diag.Add(At(parts[part]["model"],
-                  file,
-                  key + ".model",
-                  e.model,
-                  "only multibody parts have a model file"));
+      diag.Add(DiagnosticAt(file,
+                            parts[part]["model"].Mark(),
+                            key + ".model",
+                            e.model,
+                            "only multibody parts have a model file"));
     }
     model.parts[part] = bp;
   }

@@ -7,6 +7,7 @@
 #include "core/diagnostics.h"
 #include "core/source_tree.h"
 #include "core/yaml_archive.h"
+#include "core/yaml_locator.h"
 #include "solver/model_loader.h"
 
 namespace biofid::calibration {
@@ -56,21 +57,6 @@ YAML::Mark MarkOf(const YAML::Node& root, const std::string& section, const std:
   return k.IsDefined() ? k.Mark() : s.Mark();
 }
 
-Diagnostic At(const std::string& file,
-              const YAML::Mark& mark,
-              std::string key,
-              std::string value,
-              std::string rule,
-              std::string fix = "") {
-  return {.file = file,
-          .line = mark.line >= 0 ? mark.line + 1 : 0,
-          .column = mark.column >= 0 ? mark.column + 1 : 0,
-          .key = std::move(key),
-          .value = std::move(value),
-          .rule = std::move(rule),
-          .fix = std::move(fix)};
-}
-
 int FindDof(const solver::Model& m, const std::string& name) {
   for (size_t k = 0; k < m.dofs.size(); ++k) {
     if (m.dofs[k].name == name) return static_cast<int>(k);
@@ -109,7 +95,8 @@ ActivationProblem LoadActivationProblem(const std::filesystem::path& file) {
   p.model = solver::LoadModel(ResolveDataPath(raw.model));
   p.parameters = p.model.parameters.MakeDefaults();
   if (p.model.muscles.empty()) {
-    diag.Add(At(name, MarkOf(root, "model", ""), "model", raw.model, "the model has no muscles"));
+    diag.Add(DiagnosticAt(
+        name, MarkOf(root, "model", ""), "model", raw.model, "the model has no muscles"));
   }
   // posture: the model's initial coordinates, then the file's
   for (const auto& b : p.model.bodies) {
@@ -120,12 +107,13 @@ ActivationProblem LoadActivationProblem(const std::filesystem::path& file) {
     const int k = FindDof(p.model, dof);
     if (k < 0) {
       const std::string guess = DidYouMean(dof, DofNames(p.model));
-      diag.Add(At(name,
-                  MarkOf(root, "posture", dof),
-                  "posture." + dof,
-                  text,
-                  "is not a coordinate of the model",
-                  guess.empty() ? fmt::format("coordinates: {}", fmt::join(DofNames(p.model), ", "))
+      diag.Add(DiagnosticAt(name,
+                            MarkOf(root, "posture", dof),
+                            "posture." + dof,
+                            text,
+                            "is not a coordinate of the model",
+                            guess.empty()
+                                ? fmt::format("coordinates: {}", fmt::join(DofNames(p.model), ", "))
                                 : fmt::format("did you mean '{}'?", guess)));
       continue;
     }
@@ -134,7 +122,7 @@ ActivationProblem LoadActivationProblem(const std::filesystem::path& file) {
                               : Dimension::Length();
     const Quantity q = ParseQuantity(text, dim);
     if (!q.ok()) {
-      diag.Add(At(name, MarkOf(root, "posture", dof), "posture." + dof, text, q.error));
+      diag.Add(DiagnosticAt(name, MarkOf(root, "posture", dof), "posture." + dof, text, q.error));
       continue;
     }
     p.posture[static_cast<size_t>(k)] = q.si;
@@ -144,14 +132,14 @@ ActivationProblem LoadActivationProblem(const std::filesystem::path& file) {
       const int k = FindDof(p.model, dof);
       if (k < 0) {
         const std::string guess = DidYouMean(dof, DofNames(p.model));
-        diag.Add(At(name,
-                    MarkOf(root, "balance", ""),
-                    "balance",
-                    dof,
-                    "is not a coordinate of the model",
-                    guess.empty()
-                        ? fmt::format("coordinates: {}", fmt::join(DofNames(p.model), ", "))
-                        : fmt::format("did you mean '{}'?", guess)));
+        diag.Add(DiagnosticAt(
+            name,
+            MarkOf(root, "balance", ""),
+            "balance",
+            dof,
+            "is not a coordinate of the model",
+            guess.empty() ? fmt::format("coordinates: {}", fmt::join(DofNames(p.model), ", "))
+                          : fmt::format("did you mean '{}'?", guess)));
         continue;
       }
       p.balance.push_back(k);
@@ -167,22 +155,22 @@ ActivationProblem LoadActivationProblem(const std::filesystem::path& file) {
     const YAML::Mark mark = MarkOf(root, "fixed_activations", muscle);
     if (it == muscles.end()) {
       const std::string guess = DidYouMean(muscle, muscles);
-      diag.Add(At(name,
-                  mark,
-                  "fixed_activations." + muscle,
-                  text,
-                  "is not a muscle of the model",
-                  guess.empty() ? fmt::format("muscles: {}", fmt::join(muscles, ", "))
-                                : fmt::format("did you mean '{}'?", guess)));
+      diag.Add(DiagnosticAt(name,
+                            mark,
+                            "fixed_activations." + muscle,
+                            text,
+                            "is not a muscle of the model",
+                            guess.empty() ? fmt::format("muscles: {}", fmt::join(muscles, ", "))
+                                          : fmt::format("did you mean '{}'?", guess)));
       continue;
     }
     const Quantity q = ParseQuantity(text, Dimension::None());
     if (!q.ok() || q.si < 0 || q.si > 1) {
-      diag.Add(At(name,
-                  mark,
-                  "fixed_activations." + muscle,
-                  text,
-                  q.ok() ? "an activation must lie in [0, 1] (0 % to 100 %)" : q.error));
+      diag.Add(DiagnosticAt(name,
+                            mark,
+                            "fixed_activations." + muscle,
+                            text,
+                            q.ok() ? "an activation must lie in [0, 1] (0 % to 100 %)" : q.error));
       continue;
     }
     p.fixed[static_cast<size_t>(it - muscles.begin())] = q.si;
