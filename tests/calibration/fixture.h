@@ -61,13 +61,43 @@ inline void AddCorridor(validation::LoadedTestCase* t,
   t->corridors.push_back(std::move(loaded));
 }
 
+// Adds "synthetic_<channel>": a time band of `channel` at `p`, +-10 % of its largest magnitude.
+inline void AddSyntheticTimeBand(validation::LoadedTestCase* t,
+                                 const std::vector<double>& p,
+                                 const std::string& channel,
+                                 Dimension dim) {
+  Diagnostics diag;
+  const auto e = validation::MakeExperiment(t->spec, *t->body_model, &diag);
+  solver::Trace<double> trace;
+  if (!e->Simulate(p, &trace).ok) throw std::logic_error("synthetic simulation failed");
+  const auto r = ProcessTraceChannel(trace, channel, t->spec.processing);
+  double peak = 0;
+  for (double v : r.value) peak = std::max(peak, std::abs(v));
+  Curve m{.name = "mean",
+          .x_dimension = Dimension::Time(),
+          .y_dimension = dim,
+          .x = r.time,
+          .y = r.value};
+  Curve u = m, l = m;
+  for (double& y : u.y) y += 0.1 * peak;
+  for (double& y : l.y) y -= 0.1 * peak;
+  AddCorridor(t,
+              "synthetic_" + channel,
+              "time_band",
+              "time",
+              channel,
+              {.id = "",
+               .x_dimension = Dimension::Time(),
+               .y_dimension = dim,
+               .shape = corridors::TimeBand{l, u, m}});
+}
+
 // Adds "synthetic_fd" (x-y band: force over deflection from 2 mm to 30 % of the peak force on
-// unloading, +-15 % of the peak force) and "synthetic_force" / "synthetic_deflection" (time
-// bands, +-10 % of the peak) from the response at `p`.
+// unloading, +-15 % of the peak force) and "synthetic_impactor_force" /
+// "synthetic_chest_deflection" (time bands, +-10 % of the peak) from the response at `p`.
 inline void AddSyntheticCorridors(validation::LoadedTestCase* t, const std::vector<double>& p) {
   const Response r = Simulate(*t, p);
   const double f_peak = *std::max_element(r.force.begin(), r.force.end());
-  const double d_peak = *std::max_element(r.deflection.begin(), r.deflection.end());
   const size_t k_max = static_cast<size_t>(
       std::max_element(r.deflection.begin(), r.deflection.end()) - r.deflection.begin());
   size_t first = 0;
@@ -95,29 +125,8 @@ inline void AddSyntheticCorridors(validation::LoadedTestCase* t, const std::vect
                .x_dimension = Dimension::Length(),
                .y_dimension = Dimension::Force(),
                .shape = corridors::XyBand{lower, upper, mean}});
-  auto time_band = [&](const std::vector<double>& v, double peak, Dimension dim) {
-    Curve m{
-        .name = "mean", .x_dimension = Dimension::Time(), .y_dimension = dim, .x = r.time, .y = v};
-    Curve u = m, l = m;
-    for (double& y : u.y) y += 0.1 * peak;
-    for (double& y : l.y) y -= 0.1 * peak;
-    return corridors::Corridor{.id = "",
-                               .x_dimension = Dimension::Time(),
-                               .y_dimension = dim,
-                               .shape = corridors::TimeBand{l, u, m}};
-  };
-  AddCorridor(t,
-              "synthetic_force",
-              "time_band",
-              "time",
-              "impactor_force",
-              time_band(r.force, f_peak, Dimension::Force()));
-  AddCorridor(t,
-              "synthetic_deflection",
-              "time_band",
-              "time",
-              "chest_deflection",
-              time_band(r.deflection, d_peak, Dimension::Length()));
+  AddSyntheticTimeBand(t, p, "impactor_force", Dimension::Force());
+  AddSyntheticTimeBand(t, p, "chest_deflection", Dimension::Length());
 }
 
 }  // namespace biofid::calibration::testing

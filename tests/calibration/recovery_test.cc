@@ -83,7 +83,7 @@ TEST_CASE("Ceres recovers four thorax parameters from synthetic force-deflection
 TEST_CASE(
     "Ceres recovers the parameters from synthetic time-history corridors, autodiff and numeric") {
   const Synthetic s;
-  const std::string corridors = "{id: synthetic_force}, {id: synthetic_deflection}";
+  const std::string corridors = "{id: synthetic_impactor_force}, {id: synthetic_chest_deflection}";
   for (const char* derivatives : {"autodiff", "numeric"}) {
     DYNAMIC_SECTION(derivatives) {
       const Problem problem = LoadProblemFromString(
@@ -142,6 +142,46 @@ TEST_CASE("NLopt BOBYQA and CRS2 recover the parameters within tolerance") {
     INFO(fit.termination << " after " << fit.evaluations << " evaluations, cost "
                          << fit.final_cost);
     CheckRecovered(s, problem, fit, kCrs2Recovery);
+  }
+}
+
+TEST_CASE("Ceres recovers the knee's shear stiffness and damping from synthetic Kajzer corridors") {
+  // Kajzer's curves are not public (the catalog's tests are not rated): the knee's calibration
+  // path is shown on the model's own response, so that a user who supplies the data can fit it.
+  // The shear test keeps the knee's bending moment below its failure moment (a ligament that
+  // breaks is a discontinuity no derivative sees; the bending tests break it).
+  validation::Catalog catalog = testing::LoadRealCatalog();
+  const auto& table = catalog.body_models.at("am50")->parameters;
+  std::vector<double> truth = table.MakeDefaults();
+  const int stiffness = table.Index("knee/shear_stiffness");
+  const int damping = table.Index("knee/shear_damping");
+  truth[static_cast<size_t>(stiffness)] *= 1.4;
+  truth[static_cast<size_t>(damping)] *= 0.8;
+  auto& shear_test = testing::FindTest(&catalog, "kajzer1997_knee_shear_40kmh");
+  testing::AddSyntheticTimeBand(&shear_test, truth, "shear_displacement", Dimension::Length());
+  testing::AddSyntheticTimeBand(
+      &shear_test, truth, "impactor_acceleration", Dimension::Acceleration());
+  const Problem problem = LoadProblemFromString(R"(name: knee
+parameters:
+  - {path: knee/shear_stiffness}
+  - {path: knee/shear_damping}
+tests:
+  - test: kajzer1997_knee_shear_40kmh
+    corridors: [{id: synthetic_shear_displacement}, {id: synthetic_impactor_acceleration}]
+)",
+                                                "knee.yaml",
+                                                catalog);
+  const Objective objective(problem, catalog);
+  std::string why;
+  REQUIRE(*objective.Cost(problem.InitialX(), &why) > 1e-3);  // the start is not the answer
+  const FitResult fit = FitWithCeres(objective, problem.ceres);
+  INFO(fit.termination);
+  REQUIRE(fit.usable);
+  CHECK(fit.final_cost < 1e-16);
+  for (size_t i = 0; i < 2; ++i) {
+    const double want = truth[static_cast<size_t>(i == 0 ? stiffness : damping)];
+    INFO(problem.parameters[i].name << ": fitted " << fit.values[i] << ", truth " << want);
+    CHECK(std::abs(fit.values[i] - want) <= kCeresRecovery * want);
   }
 }
 
