@@ -27,18 +27,14 @@ inline validation::LoadedTestCase& FindTest(validation::Catalog* c, const std::s
   throw std::logic_error("no test " + id);
 }
 
-// Processed channels of `test` at full parameter values `p`.
-struct Response {
-  std::vector<double> time, force, deflection;
-};
-inline Response Simulate(const validation::LoadedTestCase& t, const std::vector<double>& p) {
+// The simulation trace of `test` at full parameter values `p`.
+inline solver::Trace<double> SimulateTrace(const validation::LoadedTestCase& t,
+                                           const std::vector<double>& p) {
   Diagnostics diag;
   const auto e = validation::MakeExperiment(t.spec, *t.body_model, &diag);
   solver::Trace<double> trace;
   if (!e->Simulate(p, &trace).ok) throw std::logic_error("synthetic simulation failed");
-  const auto f = ProcessTraceChannel(trace, "impactor_force", t.spec.processing);
-  const auto d = ProcessTraceChannel(trace, "chest_deflection", t.spec.processing);
-  return {f.time, f.value, d.value};
+  return trace;
 }
 
 inline void AddCorridor(validation::LoadedTestCase* t,
@@ -61,15 +57,12 @@ inline void AddCorridor(validation::LoadedTestCase* t,
   t->corridors.push_back(std::move(loaded));
 }
 
-// Adds "synthetic_<channel>": a time band of `channel` at `p`, +-10 % of its largest magnitude.
+// Adds "synthetic_<channel>": a time band of `channel` in `trace` (processed as the test
+// says), +-10 % of its largest magnitude.
 inline void AddSyntheticTimeBand(validation::LoadedTestCase* t,
-                                 const std::vector<double>& p,
+                                 const solver::Trace<double>& trace,
                                  const std::string& channel,
                                  Dimension dim) {
-  Diagnostics diag;
-  const auto e = validation::MakeExperiment(t->spec, *t->body_model, &diag);
-  solver::Trace<double> trace;
-  if (!e->Simulate(p, &trace).ok) throw std::logic_error("synthetic simulation failed");
   const auto r = ProcessTraceChannel(trace, channel, t->spec.processing);
   double peak = 0;
   for (double v : r.value) peak = std::max(peak, std::abs(v));
@@ -96,22 +89,26 @@ inline void AddSyntheticTimeBand(validation::LoadedTestCase* t,
 // unloading, +-15 % of the peak force) and "synthetic_impactor_force" /
 // "synthetic_chest_deflection" (time bands, +-10 % of the peak) from the response at `p`.
 inline void AddSyntheticCorridors(validation::LoadedTestCase* t, const std::vector<double>& p) {
-  const Response r = Simulate(*t, p);
-  const double f_peak = *std::max_element(r.force.begin(), r.force.end());
-  const size_t k_max = static_cast<size_t>(
-      std::max_element(r.deflection.begin(), r.deflection.end()) - r.deflection.begin());
+  const solver::Trace<double> trace = SimulateTrace(*t, p);
+  const std::vector<double> force =
+      ProcessTraceChannel(trace, "impactor_force", t->spec.processing).value;
+  const std::vector<double> deflection =
+      ProcessTraceChannel(trace, "chest_deflection", t->spec.processing).value;
+  const double f_peak = *std::max_element(force.begin(), force.end());
+  const size_t k_max = static_cast<size_t>(std::max_element(deflection.begin(), deflection.end()) -
+                                           deflection.begin());
   size_t first = 0;
-  while (r.deflection[first] < 2e-3) ++first;
+  while (deflection[first] < 2e-3) ++first;
   size_t last = k_max;
-  while (last + 1 < r.force.size() && r.force[last] > 0.3 * f_peak) ++last;
+  while (last + 1 < force.size() && force[last] > 0.3 * f_peak) ++last;
   Curve mean{.name = "mean",
              .x_dimension = Dimension::Length(),
              .y_dimension = Dimension::Force(),
              .x = {},
              .y = {}};
   for (size_t i = first; i <= last; ++i) {
-    mean.x.push_back(r.deflection[i]);
-    mean.y.push_back(r.force[i]);
+    mean.x.push_back(deflection[i]);
+    mean.y.push_back(force[i]);
   }
   Curve upper = mean, lower = mean;
   for (double& y : upper.y) y += 0.15 * f_peak;
@@ -125,8 +122,8 @@ inline void AddSyntheticCorridors(validation::LoadedTestCase* t, const std::vect
                .x_dimension = Dimension::Length(),
                .y_dimension = Dimension::Force(),
                .shape = corridors::XyBand{lower, upper, mean}});
-  AddSyntheticTimeBand(t, p, "impactor_force", Dimension::Force());
-  AddSyntheticTimeBand(t, p, "chest_deflection", Dimension::Length());
+  AddSyntheticTimeBand(t, trace, "impactor_force", Dimension::Force());
+  AddSyntheticTimeBand(t, trace, "chest_deflection", Dimension::Length());
 }
 
 }  // namespace biofid::calibration::testing

@@ -158,9 +158,10 @@ TEST_CASE("Ceres recovers the knee's shear stiffness and damping from synthetic 
   truth[static_cast<size_t>(stiffness)] *= 1.4;
   truth[static_cast<size_t>(damping)] *= 0.8;
   auto& shear_test = testing::FindTest(&catalog, "kajzer1997_knee_shear_40kmh");
-  testing::AddSyntheticTimeBand(&shear_test, truth, "shear_displacement", Dimension::Length());
+  const solver::Trace<double> trace = testing::SimulateTrace(shear_test, truth);
+  testing::AddSyntheticTimeBand(&shear_test, trace, "shear_displacement", Dimension::Length());
   testing::AddSyntheticTimeBand(
-      &shear_test, truth, "impactor_acceleration", Dimension::Acceleration());
+      &shear_test, trace, "impactor_acceleration", Dimension::Acceleration());
   const Problem problem = LoadProblemFromString(R"(name: knee
 parameters:
   - {path: knee/shear_stiffness}
