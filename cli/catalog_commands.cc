@@ -1,6 +1,7 @@
 // biofid list, lint and schema: what the catalog holds and whether it is valid.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -13,6 +14,8 @@
 #include "core/source_tree.h"
 #include "corridors/data_file.h"
 #include "validation/loader/catalog.h"
+#include "validation/responses/response_set.h"
+#include "validation/responses/response_set_file.h"
 
 namespace biofid::cli {
 namespace {
@@ -79,36 +82,67 @@ void AddListCommand(CLI::App& app, int* exit_code) {
 
 void AddLintCommand(CLI::App& app, int* exit_code) {
   auto* sub = app.add_subcommand(
-      "lint", "Check every test case against the schema, the body model and the data it names");
+      "lint",
+      "Check every test case against the schema, the body model and the data it names; with\n"
+      "--responses, a response set against the catalog and the files it names");
   auto args = std::make_shared<CatalogArgs>();
+  auto responses = std::make_shared<std::string>();
   AddCatalogOptions(sub, args.get());
-  sub->callback([args, exit_code] {
+  sub->add_option("--responses",
+                  *responses,
+                  "also check this response set: its responses.yaml, every file it names, every "
+                  "entity and component in them, their units (docs/responses-format.md)");
+  sub->callback([args, responses, exit_code] {
     *exit_code = RunGuarded([&] {
       Diagnostics diag = CheckDataProvenance(CatalogOptionsOf(*args).data_root / "corridors/data");
       size_t tests = 0;
+      std::optional<validation::Catalog> catalog;
       try {
-        tests = Load(*args).tests.size();
+        catalog = Load(*args);
+        tests = catalog->tests.size();
       } catch (const InputError& e) {
         for (const auto& d : e.diagnostics()) diag.Add(d);
       }
+      size_t covered = 0;
+      if (!responses->empty() && catalog) {
+        try {
+          const auto set = validation::LoadResponseSet(*responses, *catalog);
+          covered = set.tests.size();
+          diag.Merge(validation::CheckResponseFiles(set, *catalog));
+        } catch (const InputError& e) {
+          for (const auto& d : e.diagnostics()) diag.Add(d);
+        }
+      }
       diag.ThrowIfAny();
-      fmt::print("lint: {} test cases and their data are valid\n", tests);
+      fmt::print(
+          "lint: {} test cases and their data are valid{}\n",
+          tests,
+          responses->empty()
+              ? ""
+              : fmt::format("; the response set {} ({} tests) reads whole", *responses, covered));
       return kExitOk;
     });
   });
 }
 
 void AddSchemaCommand(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand("schema", "Print the JSON Schema of catalog test cases");
+  auto* sub = app.add_subcommand(
+      "schema",
+      "Print the JSON Schema of catalog test cases (or, with --responses, of responses.yaml)");
   auto out = std::make_shared<std::string>();
+  auto responses = std::make_shared<bool>(false);
   sub->add_option("--out", *out, "write to this file instead of standard output");
-  sub->callback([out, exit_code] {
+  sub->add_flag("--responses",
+                *responses,
+                "the schema of a response set's responses.yaml (validation/responses/schema.json)");
+  sub->callback([out, responses, exit_code] {
     *exit_code = RunGuarded([&] {
-      const std::string text =
-          MakeJsonSchema<validation::TestCase>("biofid catalog test case",
-                                               "https://biofid.example/schema/test-case.json")
-              .dump(2) +
-          "\n";
+      const std::string text = *responses ? validation::ResponseSetSchemaJson()
+                                          : MakeJsonSchema<validation::TestCase>(
+                                                "biofid catalog test case",
+                                                "https://biofid.example/schema/test-case.json")
+                                                    .dump(2) +
+                                                "\n";
       if (out->empty()) {
         std::cout << text;
       } else {

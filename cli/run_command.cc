@@ -1,22 +1,19 @@
 // biofid run: the catalog on the built-in solver, scored, written to results.json and, with
-// --history, recorded in the run history as it goes.
-#include <unistd.h>
-
-#include <algorithm>
-#include <cstdio>
+// --history, recorded in the run history as it goes; with --export-responses, the solver's
+// responses written as a response set that `biofid rate` scores the same.
 #include <filesystem>
+#include <memory>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "cli/catalog_options.h"
 #include "cli/command.h"
+#include "cli/run_pieces.h"
 #include "core/diagnostics.h"
-#include "core/source_tree.h"
 #include "core/yaml_archive.h"
-#include "reports/history.h"
-#include "reports/progress_line.h"
-#include "reports/run_session.h"
+#include "validation/responses/response_set_writer.h"
+#include "validation/runner/built_in_solver.h"
 #include "validation/runner/runner.h"
 
 namespace biofid::cli {
@@ -24,14 +21,11 @@ namespace {
 
 struct RunArgs {
   CatalogArgs catalog;
-  std::string only;
+  RunPieces pieces;
   std::string params;
   std::vector<std::string> assignments;
-  std::string out;
-  std::string history;
-  std::string progress = "auto";
-  int threads = 0;
-  bool quiet = false;
+  std::string export_responses;
+  std::string export_format = "iso-mme";
 };
 
 // The calibrated set shipped with the (single) body model of the catalog, or "" for defaults.
@@ -69,7 +63,6 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
       "Exit: 0 every case ran, 1 some case errored, 2 bad input (nothing written).");
   auto a = std::make_shared<RunArgs>();
   AddCatalogOptions(sub, &a->catalog);
-  sub->add_option("--only", a->only, "run only tests whose id matches this glob, e.g. 'lebarbe*'");
   sub->add_option(
       "--params",
       a->params,
@@ -77,28 +70,21 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
       "calibrated set (solver/models/<model>-calibrated.yaml) where one exists; 'none': the "
       "literature defaults of the body model");
   sub->add_option("--set", a->assignments, "override one parameter: path=value unit (repeatable)");
-  sub->add_option("--threads", a->threads, "worker threads (default 0: all cores)")
-      ->check(CLI::Range(0, 4096));
-  sub->add_option("--history",
-                  a->history,
-                  "record the run in this history file (SQLite, created on first use), test by "
-                  "test as they finish");
-  sub->add_option(
-         "--progress",
-         a->progress,
-         "auto: a status line on a terminal, one line per test otherwise; line; plain; none")
-      ->check(CLI::IsMember({"auto", "line", "plain", "none"}))
+  AddRunPieces(sub, &a->pieces);
+  auto* export_option = sub->add_option(
+      "--export-responses",
+      a->export_responses,
+      "also write the solver's responses as a response set in this folder (replaced whole); "
+      "`biofid rate --responses DIR` scores them the same (docs/responses-format.md)");
+  sub->add_option("--format", a->export_format, "format of the exported responses: iso-mme, csv")
+      ->needs(export_option)
       ->capture_default_str();
-  sub->add_flag("--quiet", a->quiet, "no progress (same as --progress none)");
-  sub->add_option("--out", a->out, "output folder")->required();
   sub->callback([a, exit_code] {
     *exit_code = RunGuarded([&] {
       const validation::CatalogOptions where = CatalogOptionsOf(a->catalog);
       const auto catalog = validation::LoadCatalog(where);
-      validation::RunOptions options;
-      options.only = a->only;
+      validation::RunOptions options = a->pieces.Options();
       options.assignments = a->assignments;
-      options.threads = a->threads;
       const std::string params =
           a->params.empty() ? DefaultParameterSet(catalog, where.models_dir) : a->params;
       if (!params.empty() && params != "none") {
@@ -107,49 +93,35 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
         options.parameter_set_file = params;
       }
       const validation::Runner runner(catalog);
-      runner.ResolveParameters(options);  // bad sets and assignments fail before anything runs
-      const bool any = std::any_of(catalog.tests.begin(), catalog.tests.end(), [&](const auto& t) {
-        return a->only.empty() || validation::GlobMatch(a->only, t.spec.id);
+      // bad sets and assignments fail before anything runs
+      const auto parameters = runner.ResolveParameters(options);
+      CheckSelection(catalog, a->pieces.only);
+      const validation::BuiltInSolver solver(parameters);
+      const std::string set_name = options.parameter_set ? options.parameter_set->name : "defaults";
+      reports::RunResult header = reports::MakeRunHeader(
+          reports::MakeRunId(), where.catalog_dir.string(), set_name, options.parameter_set_file);
+      header.model = solver.model();
+      const auto keep = [](reports::RunResult*) {};
+      if (a->export_responses.empty()) {
+        return RunAndRecord(runner, solver, options, a->pieces, header, catalog, keep);
+      }
+      // the export's folder is checked before anything runs, filled as tests finish and put
+      // in place whole after results.json
+      validation::ModelIdentity exported = solver.model();
+      exported.description =
+          fmt::format("{}; parameter set {}; exported by `biofid run --export-responses`",
+                      exported.description,
+                      set_name);
+      validation::ResponseSetWriter writer(
+          a->export_responses, a->export_format, std::move(exported));
+      const validation::ExportingSource exporting(solver, &writer);
+      return RunAndRecord(runner, exporting, options, a->pieces, header, catalog, keep, [&] {
+        const size_t tests = writer.Commit();
+        fmt::print("wrote the responses of {} tests to {} ({})\n",
+                   tests,
+                   a->export_responses,
+                   a->export_format);
       });
-      if (!any)
-        ThrowInputError({.key = "--only", .value = a->only, .rule = "no test case matches"});
-
-      // the output checked and the history's run begun before anything runs: an unwritable
-      // --out, a locked or corrupt history stops here, with nothing written
-      const std::string run_id = reports::MakeRunId();
-      reports::RunSession session(
-          {.results = std::filesystem::path(a->out) / "results.json",
-           .history = a->history,
-           .history_options = reports::HistoryOptionsFromEnvironment(),
-           .header = reports::MakeRunHeader(
-               run_id,
-               where.catalog_dir.string(),
-               options.parameter_set ? options.parameter_set->name : "defaults",
-               options.parameter_set_file),
-           .progress = reports::ProgressMode(a->progress, a->quiet, isatty(STDERR_FILENO) != 0),
-           .progress_out = stderr,
-           .width = reports::TerminalWidth(STDERR_FILENO)});
-      options.progress = session.observer();
-      auto run = reports::MakeRunResult(
-          runner.Run(options), catalog, where.catalog_dir.string(), options.parameter_set_file);
-      run.run_id = run_id;
-      const reports::FinishedRun done = session.Finish(run);
-      const std::string recorded =
-          done.history_run > 0
-              ? fmt::format("; recorded as run {} in {}", done.history_run, a->history)
-              : "";
-      const auto counts = reports::CountStatuses(run.tests);
-      fmt::print(
-          "{} tests: {} passed, {} failed, {} not rated, {} errored ({:.2f} s); wrote {}{}\n",
-          counts.total(),
-          counts.passed,
-          counts.failed,
-          counts.not_rated,
-          counts.errored,
-          run.wall_time,
-          done.results.string(),
-          recorded);
-      return counts.errored > 0 ? kExitFailed : kExitOk;
     });
   });
 }

@@ -4,6 +4,7 @@ biofid_library(biofid_core
     check.cc
     csv.cc
     diagnostics.cc
+    draft_fields.cc
     field.cc
     hash.cc
     interpolate.cc

@@ -9,6 +9,7 @@
 
 #include "core/csv.h"
 #include "core/diagnostics.h"
+#include "core/draft_fields.h"
 #include "core/yaml_archive.h"
 #include "corridors/polygon_branches.h"
 #include "corridors/yaml_emit_archive.h"
@@ -321,7 +322,10 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
                      .fix = "every data file needs one: see docs/corridor-data.md"});
   }
   Diagnostics diag;
-  out.provenance = ReadYamlFile<Provenance>(sidecar, &diag);
+  const YAML::Node root = LoadYamlFile(sidecar, &diag);
+  // a sidecar drafted by `biofid import` is reported field by field until it is filled in
+  if (AddDraftFields(root, sidecar.string(), &diag) > 0) diag.ThrowIfAny();
+  out.provenance = ReadYaml<Provenance>(root, sidecar.string(), &diag);
   diag.ThrowIfAny();
   const DataFormat& f = out.provenance.format;
   const std::string side = sidecar.string();

@@ -150,12 +150,15 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
             why.push_back(fmt::format(
                 "dropped {:.3f} since the baseline (more than {:.3f})", drop, o.max_drop));
           }
-        } else if (b.score && !t.score && t.status != CaseStatus::kErrored) {
+        } else if (b.score && !t.score && t.status != CaseStatus::kErrored &&
+                   t.status != CaseStatus::kNotRun) {
           line.ok = false;
           why.push_back(fmt::format("scored {:.3f} in the baseline, not rated now", *b.score));
         }
         if (b.status == CaseStatus::kErrored && t.status != CaseStatus::kErrored)
           notes.push_back("errored in the baseline");
+        if (b.score && t.status == CaseStatus::kNotRun)
+          notes.push_back(fmt::format("scored {:.3f} in the baseline, not run now", *b.score));
         CompareRatings(t, b, o, &rating_lines);
         const auto failing = std::count_if(
             rating_lines.begin(), rating_lines.end(), [](const GateLine& r) { return !r.ok; });
@@ -169,6 +172,7 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
     if (why.empty()) {
       if (!t.gate.enabled) notes.push_back("not gated");
       if (t.status == CaseStatus::kNotRated) notes.push_back("not rated: does not gate");
+      if (t.status == CaseStatus::kNotRun) notes.push_back("not run: " + t.error);
     }
     line.reason = Join(why.empty() ? notes : why);
     v.passed = v.passed && line.ok;
@@ -203,7 +207,7 @@ std::string FormatGateTable(const GateVerdict& v) {
     const bool moved = change && std::abs(*change) >= kMovedBy;
     // with a baseline, the table is what moved and why; without one, every test
     if (!v.has_baseline || !l.ok || moved || !l.rating.empty() || l.status == "missing" ||
-        l.reason.find("new:") == 0 || l.status == "errored") {
+        l.reason.find("new:") == 0 || l.status == "errored" || l.status == "not_run") {
       shown.push_back(&l);
     } else {
       ++unchanged;
@@ -244,7 +248,10 @@ std::string FormatGateTable(const GateVerdict& v) {
   for (const auto* l : shown) {
     const std::string name = l->rating.empty() ? l->id : "  └ " + l->rating;
     const std::string verdict =
-        !l->ok ? "FAIL" : (l->rating.empty() && l->gated && l->status != "missing" ? "pass" : "-");
+        !l->ok ? "FAIL"
+               : (l->rating.empty() && l->gated && l->status != "missing" && l->status != "not_run"
+                      ? "pass"
+                      : "-");
     const std::string threshold = l->rating.empty() ? fmt::format("{:.3f}", l->threshold) : "";
     if (v.has_baseline) {
       const auto change = l->change();

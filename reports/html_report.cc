@@ -23,11 +23,11 @@ table{border-collapse:collapse;margin:.8em 0} td,th{border:1px solid #ccc;paddin
 th{background:#f3f3f3} td.n{text-align:right;font-variant-numeric:tabular-nums}
 table.subscores td{border:none;padding:0 6px 0 0;font-size:.9em}
 .badge,.grade{font-size:.62em;padding:2px 8px;border-radius:8px;vertical-align:middle;white-space:nowrap}
-.badge{color:#fff} .passed{background:#009E73}.failed{background:#D55E00}.not_rated{background:#777}.errored{background:#000}
+.badge{color:#fff} .passed{background:#009E73}.failed{background:#D55E00}.not_rated{background:#777}.errored{background:#000}.not_run{background:#fff;color:#333;border:1px dashed #555}
 .grade{font-size:.85em;border:1px solid #0003}
 h2 .grade{font-size:.62em}
 .g-excellent{background:#009E73;color:#fff}.g-good{background:#56B4E9;color:#000}.g-fair{background:#E69F00;color:#000}
-.g-poor{background:#D55E00;color:#fff}.g-notrated{background:#ddd;color:#000}.g-errored{background:#000;color:#fff}
+.g-poor{background:#D55E00;color:#fff}.g-notrated{background:#ddd;color:#000}.g-errored{background:#000;color:#fff}.g-notrun{background:#fff;color:#333;border:1px dashed #777}
 .bar{display:flex;width:260px;height:16px;border:1px solid #888}
 .bar span{display:block;height:100%}
 .headline{font-size:1.3em} .error{color:#a00;font-weight:bold;background:#fff4f4;border-left:4px solid #a00;padding:4px 8px}
@@ -65,11 +65,14 @@ std::string OverviewHtml(const RunResult& run) {
   std::string h = "<section id=\"overview\">\n<h2>Overview</h2>\n";
   h += fmt::format(
       "<p class=\"headline\">Overall biofidelity score: <b>{}</b>{} over {} rated of {} "
-      "tests.</p>\n",
+      "tests{}.</p>\n",
       ScoreText(o.all.counts.score),
       o.all.counts.score ? fmt::format(" ({})", validation::GradeOf(*o.all.counts.score)) : "",
-      o.all.counts.total() - o.all.counts.not_rated - o.all.counts.errored,
-      o.all.counts.total());
+      o.all.counts.rated(),
+      o.all.counts.total(),
+      o.all.counts.not_run > 0
+          ? fmt::format(" ({} not run: the responses do not cover them)", o.all.counts.not_run)
+          : "");
   h += "<table class=\"overview\"><tr><th>body region</th><th>subjects</th>";
   for (GradeClass g : kGradeClasses) h += fmt::format("<th>{}</th>", GradeClassName(g));
   h += "<th>tests</th><th>below threshold</th><th>mean score</th><th>grades</th></tr>\n";
@@ -182,9 +185,10 @@ std::string RenderHtmlReport(const RunResult& run, const ReportOptions& options)
   h += kStyle;
   h += "</style></head><body>\n<h1>biofid quality report</h1>\n";
   h += fmt::format(
-      "<p class=\"meta\">{} · commit <code>{}</code> · biofid {} · parameter set {} "
-      "(<code>{}</code>) · "
+      "<p class=\"meta\">model <b>{}</b> · {} · commit <code>{}</code> · biofid {} · parameter "
+      "set {} (<code>{}</code>) · "
       "rating settings <code>{}</code> · catalog <code>{}</code> · {:.2f} s{}</p>\n",
+      EscapeXml(ModelText(run.model)),
       EscapeXml(run.created),
       EscapeXml(run.commit),
       EscapeXml(run.biofid_version),

@@ -197,8 +197,13 @@ std::string RenderHtmlTestSection(const CaseResult& t,
                     t.gate.enabled ? "" : " (not gated)",
                     t.status == CaseStatus::kFailed ? " · <b>below the threshold</b>" : "");
   }
-  if (!t.error.empty())
+  if (t.status == CaseStatus::kNotRun) {
+    h += fmt::format("<p class=\"meta\">Not run: {}</p>\n", EscapeXml(t.error));
+  } else if (!t.error.empty()) {
     h += fmt::format("<p class=\"error\">Errored: {}</p>\n", EscapeXml(t.error));
+  }
+  for (const auto& w : t.warnings)
+    h += fmt::format("<p class=\"meta\"><i>Responses: {}</i></p>\n", EscapeXml(w));
   h += fmt::format("<p><b>Citation.</b> {}</p>\n<p><b>Setup.</b> {}</p>\n",
                    CitationHtml(t.citation),
                    EscapeXml(t.setup));

@@ -96,6 +96,8 @@ std::string TestCase(const CaseResult& t, const std::string& channel, double tim
                     on_channel);
     body = fmt::format("      <failure type=\"below_threshold\" message=\"{0}\">{0}</failure>\n",
                        Xml(message));
+  } else if (t.status == CaseStatus::kNotRun) {
+    body = fmt::format("      <skipped message=\"{}\"/>\n", Xml("not run: " + t.error));
   } else if (t.status == CaseStatus::kNotRated) {
     std::string why = "not rated";
     for (const auto& r : t.ratings) {

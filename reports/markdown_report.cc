@@ -46,11 +46,14 @@ std::string OverviewSection(const RunResult& run) {
   const Overview o = MakeOverview(run);
   std::string md = "## Overview\n\n";
   md += fmt::format(
-      "**Overall biofidelity score: {}{}** over {} rated of {} tests.\n\n",
+      "**Overall biofidelity score: {}{}** over {} rated of {} tests{}.\n\n",
       ScoreText(o.all.counts.score),
       o.all.counts.score ? fmt::format(" ({})", validation::GradeOf(*o.all.counts.score)) : "",
-      o.all.counts.total() - o.all.counts.not_rated - o.all.counts.errored,
-      o.all.counts.total());
+      o.all.counts.rated(),
+      o.all.counts.total(),
+      o.all.counts.not_run > 0
+          ? fmt::format(" ({} not run: the responses do not cover them)", o.all.counts.not_run)
+          : "");
   md += "| body region | subjects |";
   for (GradeClass g : kGradeClasses) md += fmt::format(" {} |", GradeClassName(g));
   md += " tests | below threshold | mean score |\n|---|---|";
@@ -183,7 +186,12 @@ std::string Section(const CaseResult& t,
                       t.gate.enabled ? "" : " (not gated)");
   }
   md += "\n\n";
-  if (!t.error.empty()) md += fmt::format("> **Errored:** {}\n\n", Cell(t.error));
+  if (t.status == CaseStatus::kNotRun) {
+    md += fmt::format("> **Not run:** {}\n\n", Cell(t.error));
+  } else if (!t.error.empty()) {
+    md += fmt::format("> **Errored:** {}\n\n", Cell(t.error));
+  }
+  for (const auto& w : t.warnings) md += fmt::format("> *Responses:* {}\n\n", Cell(w));
   const std::string link = CitationLink(t.citation);
   md +=
       fmt::format("**Citation.** {} ({}). {}. *{}*.{}\n\n",
@@ -256,9 +264,10 @@ MarkdownReport RenderMarkdownReport(const RunResult& run, const ReportOptions& o
   std::string& md = report.text;
   md = "# biofid quality report\n\n";
   md += fmt::format(
-      "{} · commit `{}` · biofid {} · parameter set {} (`{}`) · rating settings `{}` · catalog "
-      "`{}` · "
+      "model {} · {} · commit `{}` · biofid {} · parameter set {} (`{}`) · rating settings `{}` "
+      "· catalog `{}` · "
       "{:.2f} s\n\nThe same report as one self-contained page: `index.html` beside this file.\n\n",
+      Cell(ModelText(run.model)),
       run.created,
       run.commit,
       run.biofid_version,

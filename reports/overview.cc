@@ -35,6 +35,9 @@ GradeCounts Count(const std::vector<const CaseResult*>& tests) {
       case GradeClass::kErrored:
         ++c.errored;
         break;
+      case GradeClass::kNotRun:
+        ++c.not_run;
+        break;
     }
     if (t->status == validation::CaseStatus::kFailed) ++c.below_threshold;
   }
@@ -46,6 +49,7 @@ GradeCounts Count(const std::vector<const CaseResult*>& tests) {
 
 GradeClass ClassOf(const CaseResult& t) {
   if (t.status == validation::CaseStatus::kErrored) return GradeClass::kErrored;
+  if (t.status == validation::CaseStatus::kNotRun) return GradeClass::kNotRun;
   if (!t.score) return GradeClass::kNotRated;
   const std::string_view g = validation::GradeOf(*t.score);
   if (g == "excellent") return GradeClass::kExcellent;
@@ -68,6 +72,8 @@ const char* GradeClassName(GradeClass g) {
       return "not rated";
     case GradeClass::kErrored:
       return "errored";
+    case GradeClass::kNotRun:
+      return "not run";
   }
   return "";
 }
@@ -86,6 +92,8 @@ const char* GradeClassCss(GradeClass g) {
       return "g-notrated";
     case GradeClass::kErrored:
       return "g-errored";
+    case GradeClass::kNotRun:
+      return "g-notrun";
   }
   return "";
 }
@@ -116,6 +124,8 @@ int GradeCounts::Of(GradeClass g) const {
       return not_rated;
     case GradeClass::kErrored:
       return errored;
+    case GradeClass::kNotRun:
+      return not_run;
   }
   return 0;
 }

@@ -19,17 +19,19 @@
 namespace biofid::reports {
 
 // What a test counts as in the overview.
-enum class GradeClass { kExcellent, kGood, kFair, kPoor, kNotRated, kErrored };
+// kNotRun: the responses' source does not cover the test (a response set without its outputs).
+enum class GradeClass { kExcellent, kGood, kFair, kPoor, kNotRated, kErrored, kNotRun };
 // Every class in the order the overview tables list them, best first.
 inline constexpr GradeClass kGradeClasses[] = {GradeClass::kExcellent,
                                                GradeClass::kGood,
                                                GradeClass::kFair,
                                                GradeClass::kPoor,
                                                GradeClass::kNotRated,
-                                               GradeClass::kErrored};
+                                               GradeClass::kErrored,
+                                               GradeClass::kNotRun};
 GradeClass ClassOf(const validation::CaseResult& test);
-const char* GradeClassName(GradeClass g);  // "excellent", ..., "not rated", "errored"
-const char* GradeClassCss(GradeClass g);   // CSS class: "g-excellent", ...
+const char* GradeClassName(GradeClass g);  // "excellent", ..., "errored", "not run"
+const char* GradeClassCss(GradeClass g);   // CSS class: "g-excellent", ..., "g-notrun"
 
 // Whether a sub-score is a score in [0, 1] that has a grade, rather than a diagnostic value
 // (sample counts, shifts in seconds, SI peak values, deviations, flags). Sub-scores say which
@@ -38,10 +40,11 @@ const char* GradeClassCss(GradeClass g);   // CSS class: "g-excellent", ...
 bool IsGradedSubscore(const validation::SubScore& s);
 
 struct GradeCounts {
-  int excellent = 0, good = 0, fair = 0, poor = 0, not_rated = 0, errored = 0;
+  int excellent = 0, good = 0, fair = 0, poor = 0, not_rated = 0, errored = 0, not_run = 0;
   int below_threshold = 0;      // gated tests whose score misses the threshold
   std::optional<double> score;  // mean score of the rated tests
-  int total() const { return excellent + good + fair + poor + not_rated + errored; }
+  int total() const { return excellent + good + fair + poor + not_rated + errored + not_run; }
+  int rated() const { return excellent + good + fair + poor; }
   int Of(GradeClass g) const;
 };
 

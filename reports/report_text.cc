@@ -61,4 +61,12 @@ std::optional<double> LastChange(const std::vector<TrendPoint>& points) {
   return std::nullopt;
 }
 
+std::string ModelText(const validation::ModelIdentity& model) {
+  if (model.name.empty()) return "unknown model";
+  std::string text = model.name;
+  if (!model.version.empty()) text += " " + model.version;
+  if (!model.source.empty()) text += " (" + model.source + ")";
+  return text;
+}
+
 }  // namespace biofid::reports

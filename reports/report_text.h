@@ -26,6 +26,8 @@ std::string CitationLinkText(const validation::Citation& c);
 // A value with its unit: "1.23 kN", "612" (dimensionless), "0.41 m/s".
 std::string ValueWithUnit(double value, const std::string& unit);
 std::string Sparkline(const std::vector<TrendPoint>& points);
+// "SAFER HBM 11.0 (responses)", "biofid 0.1.0 (built-in)"; "unknown model" when unnamed.
+std::string ModelText(const validation::ModelIdentity& model);
 // The score change from the previous scored point to the last one, when both have a score.
 std::optional<double> LastChange(const std::vector<TrendPoint>& points);
 

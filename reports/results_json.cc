@@ -182,6 +182,7 @@ json CaseJson(const CaseResult& c) {
             {"gate", {{"threshold", c.gate.threshold}, {"enabled", c.gate.enabled}}},
             {"status", validation::StatusName(c.status)},
             {"error", c.error},
+            {"warnings", c.warnings},
             {"processing", processing},
             {"channels", channels},
             {"corridors", corridors},
@@ -215,6 +216,12 @@ std::string ResultsToJson(const RunResult& run) {
   json j = {{"schema", "biofid-results"},
             {"schema_version", run.schema_version},
             {"run_id", run.run_id},
+            {"model",
+             {{"name", run.model.name},
+              {"version", run.model.version},
+              {"description", run.model.description},
+              {"source", run.model.source}}},
+            {"responses", run.responses},
             {"biofid_version", run.biofid_version},
             {"commit", run.commit},
             {"created", run.created},
@@ -229,7 +236,8 @@ std::string ResultsToJson(const RunResult& run) {
               {"passed", n.passed},
               {"failed", n.failed},
               {"not_rated", n.not_rated},
-              {"errored", n.errored}}},
+              {"errored", n.errored},
+              {"not_run", n.not_run}}},
             {"tests", tests}};
   return j.dump(1) + "\n";
 }

@@ -32,6 +32,7 @@
 
 #include "core/diagnostics.h"
 #include "reports/results_json.h"
+#include "validation/runner/built_in_solver.h"
 
 namespace biofid::reports {
 namespace {
@@ -545,7 +546,7 @@ Member List(std::string_view key, std::vector<T>* out, F from, bool required = t
           required};
 }
 
-CaseResult CaseFrom(od::value& v, const Where& w) {
+CaseResult CaseFrom(od::value& v, const Where& w, int64_t version) {
   CaseResult c;
   std::string status;
   Where status_at;
@@ -592,6 +593,8 @@ CaseResult CaseFrom(od::value& v, const Where& w) {
        NumOrNull("score", &c.score),
        {"grade", [](od::value& x, const Where& at) { String(x, at); }},
        Str("error", &c.error),
+       // added in version 2: absent means none
+       {"warnings", [&](od::value& x, const Where& at) { c.warnings = Strings(x, at); }, false},
        List("processing",
             &c.processing,
             [](od::value& x, const Where& at) {
@@ -636,16 +639,21 @@ CaseResult CaseFrom(od::value& v, const Where& w) {
     c.status = CaseStatus::kNotRated;
   } else if (status == "errored") {
     c.status = CaseStatus::kErrored;
+  } else if (status == "not_run" && version >= 2) {
+    c.status = CaseStatus::kNotRun;
   } else {
     Fail(status_at,
-         fmt::format("'{}' is not a status (passed, failed, not_rated, errored)", status));
+         fmt::format("'{}' is not a status ({})",
+                     status,
+                     version >= 2 ? "passed, failed, not_rated, errored, not_run"
+                                  : "passed, failed, not_rated, errored"));
   }
   return c;
 }
 
 // The header first, in a pass of its own: a file of another kind or version is told so, not
 // reported field by field.
-void CheckSchema(od::document& doc) {
+int64_t CheckSchema(od::document& doc) {
   od::object root;
   if (const auto e = doc.get_object().get(root)) {
     if (e != simdjson::INCORRECT_TYPE) throw Broken{e};
@@ -665,23 +673,26 @@ void CheckSchema(od::document& doc) {
   if (e == simdjson::NO_SUCH_FIELD) Fail(version_at, "is missing");
   Check(e);
   const int64_t version = Integer(v, version_at);
-  if (version != kResultsSchemaVersion) {
+  if (version < kOldestResultsSchemaVersion || version > kResultsSchemaVersion) {
     throw Malformed{
         .key = "schema_version",
         .value = std::to_string(version),
-        .rule =
-            fmt::format("this biofid reads results of schema version {}", kResultsSchemaVersion),
+        .rule = fmt::format("this biofid reads results of schema versions {} to {}",
+                            kOldestResultsSchemaVersion,
+                            kResultsSchemaVersion),
         .fix = "re-run the catalog with this biofid, or use the biofid that wrote the file"};
   }
   doc.rewind();
+  return version;
 }
 
 RunResult RunFrom(od::document& doc) {
-  CheckSchema(doc);
+  const int64_t version = CheckSchema(doc);
   od::value root;
   Check(doc.get_value().get(root));
   RunResult run;
-  run.schema_version = kResultsSchemaVersion;
+  run.schema_version = kResultsSchemaVersion;  // as held in memory: a version 1 file is upgraded
+  bool has_model = false;
   const Where top;
   ReadObject(
       root,
@@ -709,7 +720,28 @@ RunResult RunFrom(od::document& doc) {
         }},
        Num("wall_time_s", &run.wall_time),
        {"summary", [](od::value& x, const Where& at) { ForEachMember(x, at, [](auto&&...) {}); }},
-       List("tests", &run.tests, CaseFrom)});
+       {"model",
+        [&](od::value& x, const Where& at) {
+          ReadObject(x,
+                     at,
+                     {Str("name", &run.model.name),
+                      Str("version", &run.model.version),
+                      Str("description", &run.model.description),
+                      Str("source", &run.model.source)});
+          has_model = true;
+        },
+        version >= 2},
+       Str("responses", &run.responses, version >= 2),
+       {"tests", [&](od::value& x, const Where& at) {
+          ForEachElement(x, at, [&](od::value& t, const Where& tat) {
+            run.tests.push_back(CaseFrom(t, tat, version));
+          });
+        }}});
+  if (!has_model) {
+    // version 1: only biofid's own solver wrote results
+    run.model = validation::BuiltInModel();
+    run.model.version = run.biofid_version;
+  }
   // past the end there is no location; a location left is content after the object
   const char* rest = nullptr;
   if (doc.current_location().get(rest) == simdjson::SUCCESS)

@@ -116,6 +116,7 @@ RunResult MakeRunResult(validation::RunOutcome outcome,
                         const std::string& parameter_set_file) {
   RunResult run =
       MakeRunHeader(MakeRunId(), catalog_dir, outcome.parameter_set, parameter_set_file);
+  run.model = std::move(outcome.model);
   run.parameter_hash = outcome.parameter_hash;
   for (const auto& [model, values] : outcome.parameters) {
     const auto& table = catalog.body_models.at(model)->parameters;

@@ -14,7 +14,10 @@
 
 namespace biofid::reports {
 
-inline constexpr int kResultsSchemaVersion = 1;
+// 2: the model that produced the responses (`model`), the response set (`responses`), the
+// status not_run, per test `warnings`. Version 1 files still read (docs/results-format.md).
+inline constexpr int kResultsSchemaVersion = 2;
+inline constexpr int kOldestResultsSchemaVersion = 1;
 
 struct ParameterValue {
   std::string path;
@@ -27,6 +30,9 @@ struct RunResult {
   // unique per run (MakeRunId); empty in files written before it existed. The history and the
   // report's trends match runs by it.
   std::string run_id;
+  // which model produced the responses; a version 1 file was written by biofid's own solver
+  validation::ModelIdentity model;
+  std::string responses;  // the response set folder (`biofid rate`); empty for the built-in
   std::string biofid_version;
   std::string commit;
   std::string created;        // ISO 8601 UTC

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/draft_fields.h"
 #include "core/source_tree.h"
 #include "core/yaml_archive.h"
 #include "core/yaml_locator.h"
@@ -453,6 +454,11 @@ Catalog LoadCatalog(const CatalogOptions& options) {
   for (const auto& file : files) {
     Diagnostics file_diag;
     const YAML::Node root = LoadYamlFile(file, &file_diag);
+    // a draft entry (`biofid import`) is reported field by field until it is filled in
+    if (AddDraftFields(root, file.string(), &file_diag) > 0) {
+      diag.Merge(file_diag);
+      continue;
+    }
     LoadedTestCase t;
     t.spec = ReadYaml<TestCase>(root, file.string(), &file_diag);
     t.spec.file = file.string();

@@ -49,6 +49,9 @@ struct ChannelTable {
   std::string format;  // registry name, e.g. "lsdyna-nodout"
   std::vector<RawChannel> channels;
   std::vector<Diagnostic> warnings;  // things the user must see that did not stop the read
+  // the file ends inside a record or holds fewer samples than it declares (a run that stopped
+  // early, a copy cut short): what was read is a prefix, the warnings say where it stops
+  bool truncated = false;
 
   // The channel of `entity` (matched against entity or entity_title) and `component`; nullptr
   // after adding one diagnostic to `diag` that names the file, what was asked, the rule broken,

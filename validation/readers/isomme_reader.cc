@@ -146,6 +146,7 @@ void AddChannel(const ChannelFile& c,
   raw.file = c.file;
   raw.line = c.first_data_line;
   if (c.short_read) {
+    table->truncated = true;
     table->warnings.push_back(
         {.file = c.file,
          .line = c.first_data_line,

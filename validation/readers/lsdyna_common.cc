@@ -45,6 +45,7 @@ std::string_view DropPartialLastLine(std::string_view text, ChannelTable* table)
                                     : text.substr(0, last_newline + 1);
   int line = 1;
   for (char c : kept) line += c == '\n';
+  table->truncated = true;
   table->AddWarning(line,
                     "the file ends in the middle of this line (the run stopped while writing "
                     "it); the line is not read",
@@ -64,6 +65,7 @@ void RequireSomeData(const ChannelTable& table, std::string_view rule, std::stri
 }
 
 void WarnIncompleteRecord(ChannelTable* table, int line, std::string_view what) {
+  table->truncated = true;
   table->AddWarning(line,
                     fmt::format("the file ends inside {} (a run that stopped early); that "
                                 "record is dropped, the complete ones before it are kept",

@@ -26,6 +26,8 @@ ChannelTable JoinParts(std::vector<ChannelTable> parts) {
                                            joined.format)});
     }
     for (Diagnostic& w : part.warnings) joined.warnings.push_back(std::move(w));
+    // an earlier part cut short is what a restart continues; the last part's end counts
+    joined.truncated = part.truncated;
     size_t overlapping = 0;       // channels of this part that start before the earlier ended
     size_t replaced_samples = 0;  // earlier samples they replace
     double restart_time = std::numeric_limits<double>::infinity();

@@ -7,12 +7,15 @@ namespace biofid::validation {
 
 void ResponseSource::Prepare(const std::vector<const LoadedTestCase*>&) const {}
 
+ModelIdentity BuiltInModel() {
+  return {.name = "biofid",
+          .version = BIOFID_VERSION,
+          .description = "biofid's reduced-order human body model (built-in solver)",
+          .source = "built-in"};
+}
+
 BuiltInSolver::BuiltInSolver(std::map<std::string, std::vector<double>> parameters)
-    : parameters_(std::move(parameters)),
-      identity_{.name = "biofid",
-                .version = BIOFID_VERSION,
-                .description = "biofid's reduced-order human body model (built-in solver)",
-                .source = "built-in"} {}
+    : parameters_(std::move(parameters)), identity_(BuiltInModel()) {}
 
 Responses BuiltInSolver::Get(const LoadedTestCase& test) const {
   const auto it = parameters_.find(test.spec.model.body_model);

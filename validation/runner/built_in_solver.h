@@ -13,6 +13,9 @@
 
 namespace biofid::validation {
 
+// The identity of biofid's own model: name "biofid", version this biofid's, source "built-in".
+ModelIdentity BuiltInModel();
+
 class BuiltInSolver final : public ResponseSource {
  public:
   // `parameters`: SI values per body model name (every body model the tests use).

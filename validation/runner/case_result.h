@@ -97,8 +97,9 @@ struct CaseResult {
 
   // the run
   CaseStatus status = CaseStatus::kNotRated;
-  std::optional<double> score;  // weighted mean of the ratings that could be computed
-  std::string error;            // why the case errored, or was not run
+  std::optional<double> score;        // weighted mean of the ratings that could be computed
+  std::string error;                  // why the case errored, or was not run
+  std::vector<std::string> warnings;  // from the responses' source (e.g. a reader's note)
   std::vector<ProcessingStep> processing;
   std::vector<ChannelResult> channels;
   std::vector<CorridorResult> corridors;

@@ -32,8 +32,11 @@ struct Responses {
   enum class Status { kOk, kNotRun, kErrored };
   Status status = Status::kOk;
   std::string reason;  // kNotRun, kErrored: why
+  // One per channel of the test; a channel that no corridor, rating or injury criterion uses
+  // may be left empty (no samples): the runner then leaves it out of the results.
   std::vector<Signal> channels;
   long samples = 0;  // samples the source produced (simulation output, file records)
+  std::vector<std::string> warnings;  // what the user must see (a reader's note), kept in results
 };
 
 class ResponseSource {

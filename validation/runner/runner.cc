@@ -67,6 +67,16 @@ CaseResult Describe(const LoadedTestCase& test) {
 
 }  // namespace
 
+bool IsRatedChannel(const TestCase& test, const std::string& channel) {
+  for (const auto& c : test.corridors) {
+    if (c.x == channel || c.y == channel) return true;
+  }
+  for (const auto& k : test.injury_criteria) {
+    if (std::find(k.channels.begin(), k.channels.end(), channel) != k.channels.end()) return true;
+  }
+  return false;
+}
+
 const char* StatusName(CaseStatus s) {
   switch (s) {
     case CaseStatus::kPassed:
@@ -159,6 +169,7 @@ CaseResult Runner::RunCase(const LoadedTestCase& test,
 CaseResult Runner::Score(const LoadedTestCase& test, const Responses& responses) const {
   CaseResult r = Describe(test);
   r.simulation_samples = responses.samples;
+  r.warnings = responses.warnings;
   if (responses.status != Responses::Status::kOk) {
     r.status =
         responses.status == Responses::Status::kNotRun ? CaseStatus::kNotRun : CaseStatus::kErrored;
@@ -169,16 +180,20 @@ CaseResult Runner::Score(const LoadedTestCase& test, const Responses& responses)
       << "a response source gave " << responses.channels.size() << " channels for " << test.spec.id
       << ", which has " << test.spec.channels.size();
   try {
+    bool logged = false;  // the processing log is the same for every channel: kept once
     for (size_t i = 0; i < test.spec.channels.size(); ++i) {
       const Channel& c = test.spec.channels[i];
       const Signal& raw = responses.channels[i];
+      // a source may leave out a channel nothing rates (an FE model without that output)
+      if (raw.time.empty() && !IsRatedChannel(test.spec, c.name)) continue;
       ChannelResult cr{
           .name = c.name,
           .dimension = raw.dimension,
           .unit = c.unit,
           .description = c.description,
-          .response = ProcessChannel(raw, test.spec.processing, i == 0 ? &r.processing : nullptr),
+          .response = ProcessChannel(raw, test.spec.processing, logged ? nullptr : &r.processing),
           .peak = {}};
+      logged = true;
       if (const std::string why = CheckSignal(cr.response); !why.empty()) {
         throw RatingError(fmt::format("channel '{}' after processing: {}", c.name, why));
       }

@@ -81,4 +81,8 @@ bool GlobMatch(const std::string& pattern, const std::string& text);
 // Weighted score, status and grade from the rating outcomes.
 void Conclude(CaseResult* result);
 
+// Whether a corridor (its x or y) or an injury criterion of the test uses the channel: such a
+// channel must have a response; the others may be left out by a source.
+bool IsRatedChannel(const TestCase& test, const std::string& channel);
+
 }  // namespace biofid::validation
