@@ -1,5 +1,8 @@
 // biofid history: the runs recorded in a history file, one test's score over them, or a
 // results file recorded after the fact.
+#include <algorithm>
+#include <filesystem>
+
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -16,6 +19,7 @@ struct HistoryArgs {
   std::string db;
   int limit = 20;
   std::string test;
+  std::string model;
   std::string record;
 };
 
@@ -23,10 +27,15 @@ std::string Short(const std::string& s, size_t n) { return s.size() > n ? s.subs
 
 void PrintRuns(const reports::History& h, int limit) {
   const auto runs = h.ListRuns(limit);
+  size_t model_width = 5;
+  for (const auto& r : runs)
+    model_width = std::max(model_width, reports::ModelText(r.model).size());
   fmt::print(
-      "{:>4}  {:<20}  {:<12}  {:<16}  {:<16}  {:>5}  {:>6}  {:>6}  {:>9}  {:>7}  {:>6}  {:>8}  "
-      "{}\n",
+      "{:>4}  {:<{}}  {:<20}  {:<12}  {:<16}  {:<16}  {:>5}  {:>6}  {:>6}  {:>9}  {:>7}  {:>7}  "
+      "{:>6}  {:>8}  {}\n",
       "run",
+      "model",
+      model_width,
       "created",
       "commit",
       "parameters",
@@ -36,6 +45,7 @@ void PrintRuns(const reports::History& h, int limit) {
       "failed",
       "not rated",
       "errored",
+      "not run",
       "score",
       "time",
       "state");
@@ -44,9 +54,11 @@ void PrintRuns(const reports::History& h, int limit) {
         r.complete() ? "finished"
                      : fmt::format("interrupted ({} tests recorded)", r.recorded_tests);
     fmt::print(
-        "{:>4}  {:<20}  {:<12}  {:<16}  {:<16}  {:>5}  {:>6}  {:>6}  {:>9}  {:>7}  {:>6}  "
-        "{:>7.2f}s  {}\n",
+        "{:>4}  {:<{}}  {:<20}  {:<12}  {:<16}  {:<16}  {:>5}  {:>6}  {:>6}  {:>9}  {:>7}  {:>7}  "
+        "{:>6}  {:>7.2f}s  {}\n",
         r.id,
+        reports::ModelText(r.model),
+        model_width,
         r.created,
         Short(r.commit, 12),
         r.parameter_hash.empty() ? "-" : r.parameter_hash,
@@ -56,6 +68,7 @@ void PrintRuns(const reports::History& h, int limit) {
         r.failed,
         r.not_rated,
         r.errored,
+        r.not_run,
         reports::ScoreText(r.score),
         r.wall_time,
         state);
@@ -66,14 +79,21 @@ void PrintRuns(const reports::History& h, int limit) {
              h.path().string());
 }
 
-void PrintTrend(const reports::History& h, const std::string& test, int limit) {
-  const auto points = h.LoadTrend(test, limit);
+void PrintTrend(const reports::History& h,
+                const std::string& test,
+                const std::string& model,
+                int limit) {
+  const auto points = h.LoadTrend(test, limit, model);
   if (points.empty()) {
     ThrowInputError({.file = h.path().string(),
                      .key = "--test",
                      .value = test,
-                     .rule = "no finished run of the history holds this test",
-                     .fix = "see `biofid list` for test ids"});
+                     .rule = model.empty() ? "no finished run of the history holds this test"
+                                           : fmt::format("no finished run of the model '{}' "
+                                                         "holds this test",
+                                                         model),
+                     .fix = "see `biofid list` for test ids, `biofid history --db FILE` for the "
+                            "models"});
   }
   fmt::print("{:>4}  {:<20}  {:<12}  {:<9}  {:>6}  {:>7}\n",
              "run",
@@ -110,6 +130,11 @@ void AddHistoryCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0, 1000000000))
       ->capture_default_str();
   sub->add_option("--test", a->test, "show this test's score in each finished run");
+  sub->add_option("--model",
+                  a->model,
+                  "with --test: only the runs of this model (its name, as `biofid history` "
+                  "lists it); default: every model")
+      ->needs(sub->get_option("--test"));
   auto* record = sub->add_option(
       "--record", a->record, "record this results.json (replaces an earlier copy of it)");
   record->excludes(sub->get_option("--test"));
@@ -121,13 +146,14 @@ void AddHistoryCommand(CLI::App& app, int* exit_code) {
             reports::ReadResults(a->record);  // a bad file fails before the history is touched
         reports::History h(a->db, reports::History::kWrite, options);
         const int64_t id = h.RecordRun(run);
+        h.SetResultsFile(id, std::filesystem::absolute(a->record).string());
         fmt::print(
             "recorded {} ({} tests) as run {} in {}\n", a->record, run.tests.size(), id, a->db);
         return kExitOk;
       }
       const reports::History h(a->db, reports::History::kRead, options);
       if (!a->test.empty()) {
-        PrintTrend(h, a->test, a->limit);
+        PrintTrend(h, a->test, a->model, a->limit);
       } else {
         PrintRuns(h, a->limit);
       }

@@ -8,6 +8,7 @@ biofid_library(biofid_reports
     html_test_section.cc
     junit_xml.cc
     markdown_report.cc
+    model_comparison.cc
     overview.cc
     progress_line.cc
     report_files.cc

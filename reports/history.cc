@@ -9,13 +9,16 @@
 #include "core/diagnostics.h"
 #include "core/hash.h"
 #include "reports/sqlite_db.h"
+#include "validation/runner/built_in_solver.h"
 
 namespace biofid::reports {
 namespace {
 
 using validation::CaseResult;
 
-// Schema version 1. Rows of an interrupted run stay; `runs.finished` is NULL for it.
+// Schema version 2. Rows of an interrupted run stay; `runs.finished` is NULL for it. Version 2
+// added the model of each run (trends and baselines are per model), where its results file was
+// written, and the count of tests not run (kMigrations upgrades a version 1 file).
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE runs(
@@ -31,7 +34,14 @@ CREATE TABLE runs(
   rating_hash TEXT NOT NULL,
   wall_time_s REAL,
   tests INTEGER, passed INTEGER, failed INTEGER, not_rated INTEGER, errored INTEGER,
-  score REAL);
+  score REAL,
+  model_name TEXT NOT NULL DEFAULT 'biofid',
+  model_version TEXT NOT NULL DEFAULT '',
+  model_description TEXT NOT NULL DEFAULT '',
+  model_source TEXT NOT NULL DEFAULT 'built-in',
+  results_file TEXT NOT NULL DEFAULT '',
+  not_run INTEGER NOT NULL DEFAULT 0);
+CREATE INDEX runs_by_model ON runs(model_name, id);
 CREATE TABLE test_results(
   run_id INTEGER NOT NULL REFERENCES runs(id),
   test_id TEXT NOT NULL,
@@ -60,11 +70,38 @@ CREATE TABLE rating_results(
 CREATE INDEX test_results_by_test ON test_results(test_id, run_id);
 )sql";
 
+// Version 1 to 2, in one transaction: the model columns (every version 1 run was biofid's own
+// solver, of the biofid version that recorded it), the results file (unknown), not run (none).
+constexpr const char* kMigrations = R"sql(
+ALTER TABLE runs ADD COLUMN model_name TEXT NOT NULL DEFAULT 'biofid';
+ALTER TABLE runs ADD COLUMN model_version TEXT NOT NULL DEFAULT '';
+ALTER TABLE runs ADD COLUMN model_description TEXT NOT NULL DEFAULT '';
+ALTER TABLE runs ADD COLUMN model_source TEXT NOT NULL DEFAULT 'built-in';
+ALTER TABLE runs ADD COLUMN results_file TEXT NOT NULL DEFAULT '';
+ALTER TABLE runs ADD COLUMN not_run INTEGER NOT NULL DEFAULT 0;
+UPDATE runs SET model_version = biofid_version,
+  model_description = 'biofid''s reduced-order human body model (built-in solver)';
+CREATE INDEX runs_by_model ON runs(model_name, id);
+UPDATE meta SET value = '2' WHERE key = 'schema_version';
+)sql";
+
 constexpr const char* kRunColumns =
     "id, uid, created, finished, commit_sha, biofid_version, catalog, parameter_set, "
     "parameter_hash, "
     "rating_hash, wall_time_s, tests, passed, failed, not_rated, errored, score, "
-    "(SELECT COUNT(*) FROM test_results t WHERE t.run_id = runs.id)";
+    "(SELECT COUNT(*) FROM test_results t WHERE t.run_id = runs.id), "
+    "model_name, model_version, model_description, model_source, results_file, not_run";
+// What a version 1 file (read, not migrated) gives for them.
+constexpr const char* kRunColumnsV1 =
+    "id, uid, created, finished, commit_sha, biofid_version, catalog, parameter_set, "
+    "parameter_hash, "
+    "rating_hash, wall_time_s, tests, passed, failed, not_rated, errored, score, "
+    "(SELECT COUNT(*) FROM test_results t WHERE t.run_id = runs.id), "
+    "'biofid', biofid_version, 'biofid''s reduced-order human body model (built-in solver)', "
+    "'built-in', '', 0";
+// The model of a run, in SQL: its column, or (version 1) every run's.
+constexpr const char* kModelColumn = "model_name";
+constexpr const char* kModelColumnV1 = "'biofid'";
 
 HistoryRun RunFrom(const SqliteStatement& s) {
   HistoryRun r;
@@ -86,6 +123,10 @@ HistoryRun RunFrom(const SqliteStatement& s) {
   r.errored = static_cast<int>(s.Int(15));
   r.score = s.OptionalDouble(16);
   r.recorded_tests = static_cast<int>(s.Int(17));
+  r.model = {
+      .name = s.Text(18), .version = s.Text(19), .description = s.Text(20), .source = s.Text(21)};
+  r.results_file = s.Text(22);
+  r.not_run = static_cast<int>(s.Int(23));
   return r;
 }
 
@@ -94,6 +135,7 @@ validation::CaseStatus StatusFrom(const std::string& s) {
   if (s == "passed") return CaseStatus::kPassed;
   if (s == "failed") return CaseStatus::kFailed;
   if (s == "errored") return CaseStatus::kErrored;
+  if (s == "not_run") return CaseStatus::kNotRun;
   return CaseStatus::kNotRated;
 }
 
@@ -216,12 +258,22 @@ void History::CheckSchema(Mode mode) {
                        .value = meta["schema"],
                        .rule = "is not a biofid history (expected 'biofid-history')"});
     }
-    if (meta["schema_version"] != std::to_string(kSchemaVersion)) {
+    if (meta["schema_version"] == "1" && mode == kWrite) {
+      // upgraded in place, in one transaction: a failure leaves the version 1 file as it was
+      SqliteTransaction tx(db_.get());
+      db_->Exec(kMigrations);
+      tx.Commit();
+      meta["schema_version"] = std::to_string(kSchemaVersion);
+    }
+    if (meta["schema_version"] == "1") {
+      version_ = 1;  // read as it is: every run of a version 1 file is biofid's own solver
+    } else if (meta["schema_version"] != std::to_string(kSchemaVersion)) {
       ThrowInputError(
           {.file = path_.string(),
            .key = "meta.schema_version",
            .value = meta["schema_version"],
-           .rule = fmt::format("this biofid reads history schema version {}", kSchemaVersion),
+           .rule =
+               fmt::format("this biofid reads history schema versions 1 and {}", kSchemaVersion),
            .fix = "use the biofid that wrote this history, or start a new history file"});
     }
     if (mode == kWrite) {
@@ -297,7 +349,8 @@ void History::UpdateTotals(int64_t run, const RunResult& result) {
   SqliteStatement s(*db_,
                     "UPDATE runs SET finished = ?, parameter_hash = ?, rating_hash = ?, "
                     "wall_time_s = ?, tests = ?, "
-                    "passed = ?, failed = ?, not_rated = ?, errored = ?, score = ? WHERE id = ?");
+                    "passed = ?, failed = ?, not_rated = ?, errored = ?, score = ?, not_run = ? "
+                    "WHERE id = ?");
   s.Bind(1, NowUtc())
       .Bind(2, result.parameter_hash)
       .Bind(3, RatingHash(result))
@@ -308,7 +361,8 @@ void History::UpdateTotals(int64_t run, const RunResult& result) {
       .Bind(8, int64_t{n.not_rated})
       .Bind(9, int64_t{n.errored})
       .Bind(10, OverallScore(result))
-      .Bind(11, run)
+      .Bind(11, int64_t{n.not_run})
+      .Bind(12, run)
       .Run();
 }
 
@@ -330,8 +384,12 @@ int64_t History::InsertRunRow(const RunResult& header) {
   SqliteStatement insert(
       *db_,
       "INSERT INTO runs(uid, created, commit_sha, biofid_version, catalog, parameter_set, "
-      "parameter_hash, rating_hash, wall_time_s, tests, passed, failed, not_rated, errored) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, '', 0, 0, 0, 0, 0, 0)");
+      "parameter_hash, rating_hash, wall_time_s, tests, passed, failed, not_rated, errored, "
+      "model_name, model_version, model_description, model_source) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, '', 0, 0, 0, 0, 0, 0, ?, ?, ?, ?)");
+  // a header without a model (a caller before models were recorded) is biofid's own
+  const validation::ModelIdentity model =
+      header.model.name.empty() ? validation::BuiltInModel() : header.model;
   insert.Bind(1, uid)
       .Bind(2, header.created)
       .Bind(3, header.commit)
@@ -339,6 +397,10 @@ int64_t History::InsertRunRow(const RunResult& header) {
       .Bind(5, header.catalog)
       .Bind(6, header.parameter_set)
       .Bind(7, header.parameter_hash)
+      .Bind(8, model.name)
+      .Bind(9, model.version)
+      .Bind(10, model.description)
+      .Bind(11, model.source)
       .Run();
   return db_->LastInsertRowId();
 }
@@ -404,7 +466,7 @@ int64_t History::RecordRun(const RunResult& result) {
 std::vector<HistoryRun> History::ListRuns(int limit) const {
   try {
     SqliteStatement s(*db_,
-                      fmt::format("SELECT {} FROM runs ORDER BY id DESC LIMIT ?", kRunColumns));
+                      fmt::format("SELECT {} FROM runs ORDER BY id DESC LIMIT ?", RunColumns()));
     s.Bind(1, int64_t{limit > 0 ? limit : -1});
     std::vector<HistoryRun> out;
     while (s.Step()) out.push_back(RunFrom(s));
@@ -416,7 +478,7 @@ std::vector<HistoryRun> History::ListRuns(int limit) const {
 
 HistoryRun History::GetRun(int64_t id) const {
   try {
-    SqliteStatement s(*db_, fmt::format("SELECT {} FROM runs WHERE id = ?", kRunColumns));
+    SqliteStatement s(*db_, fmt::format("SELECT {} FROM runs WHERE id = ?", RunColumns()));
     s.Bind(1, id);
     if (!s.Step()) {
       ThrowInputError({.file = path_.string(),
@@ -431,15 +493,25 @@ HistoryRun History::GetRun(int64_t id) const {
   }
 }
 
-std::vector<TrendPoint> History::LoadTrend(const std::string& test_id, int runs) const {
+std::string History::RunColumns() const { return version_ == 1 ? kRunColumnsV1 : kRunColumns; }
+
+std::string History::FinishedRuns() const {
+  return fmt::format(
+      "SELECT id FROM runs WHERE finished IS NOT NULL AND (? = '' OR {} = ?) "
+      "ORDER BY id DESC LIMIT ?",
+      version_ == 1 ? kModelColumnV1 : kModelColumn);
+}
+
+std::vector<TrendPoint> History::LoadTrend(const std::string& test_id,
+                                           int runs,
+                                           const std::string& model) const {
   try {
-    SqliteStatement s(
-        *db_,
-        "SELECT r.id, r.uid, r.created, r.commit_sha, t.status, t.score "
-        "FROM test_results t JOIN runs r ON r.id = t.run_id "
-        "WHERE t.test_id = ? AND r.id IN "
-        "(SELECT id FROM runs WHERE finished IS NOT NULL ORDER BY id DESC LIMIT ?) ORDER BY r.id");
-    s.Bind(1, test_id).Bind(2, int64_t{runs > 0 ? runs : -1});
+    SqliteStatement s(*db_,
+                      fmt::format("SELECT r.id, r.uid, r.created, r.commit_sha, t.status, t.score "
+                                  "FROM test_results t JOIN runs r ON r.id = t.run_id "
+                                  "WHERE t.test_id = ? AND r.id IN ({}) ORDER BY r.id",
+                                  FinishedRuns()));
+    s.Bind(1, test_id).Bind(2, model).Bind(3, model).Bind(4, int64_t{runs > 0 ? runs : -1});
     std::vector<TrendPoint> points;
     while (s.Step()) {
       points.push_back({.run = s.Int(0),
@@ -455,15 +527,15 @@ std::vector<TrendPoint> History::LoadTrend(const std::string& test_id, int runs)
   }
 }
 
-Trends History::LoadTrends(int runs) const {
+Trends History::LoadTrends(int runs, const std::string& model) const {
   try {
-    SqliteStatement s(
-        *db_,
-        "SELECT t.test_id, r.id, r.uid, r.created, r.commit_sha, t.status, t.score "
-        "FROM test_results t JOIN runs r ON r.id = t.run_id "
-        "WHERE r.id IN (SELECT id FROM runs WHERE finished IS NOT NULL ORDER BY id DESC LIMIT ?) "
-        "ORDER BY t.test_id, r.id");
-    s.Bind(1, int64_t{runs > 0 ? runs : -1});
+    SqliteStatement s(*db_,
+                      fmt::format("SELECT t.test_id, r.id, r.uid, r.created, r.commit_sha, "
+                                  "t.status, t.score "
+                                  "FROM test_results t JOIN runs r ON r.id = t.run_id "
+                                  "WHERE r.id IN ({}) ORDER BY t.test_id, r.id",
+                                  FinishedRuns()));
+    s.Bind(1, model).Bind(2, model).Bind(3, int64_t{runs > 0 ? runs : -1});
     Trends trends;
     while (s.Step()) {
       trends[s.Text(0)].push_back({.run = s.Int(1),
@@ -479,16 +551,43 @@ Trends History::LoadTrends(int runs) const {
   }
 }
 
-std::optional<int64_t> History::LatestFinishedRun(const std::string& exclude_uid) const {
+std::optional<int64_t> History::LatestFinishedRun(const std::string& exclude_uid,
+                                                  const std::string& model) const {
   try {
-    SqliteStatement s(
-        *db_,
-        "SELECT id FROM runs WHERE finished IS NOT NULL AND uid <> ? ORDER BY id DESC LIMIT 1");
-    s.Bind(1, exclude_uid);
+    SqliteStatement s(*db_,
+                      fmt::format("SELECT id FROM runs WHERE finished IS NOT NULL AND uid <> ? AND "
+                                  "(? = '' OR {} = ?) ORDER BY id DESC LIMIT 1",
+                                  version_ == 1 ? kModelColumnV1 : kModelColumn));
+    s.Bind(1, exclude_uid).Bind(2, model).Bind(3, model);
     if (s.Step()) return s.Int(0);
     return std::nullopt;
   } catch (const SqliteError& e) {
     Rethrow(e, "read");
+  }
+}
+
+std::vector<int64_t> History::LatestRunPerModel() const {
+  try {
+    SqliteStatement s(*db_,
+                      fmt::format("SELECT MAX(id) FROM runs WHERE finished IS NOT NULL GROUP BY {} "
+                                  "ORDER BY MAX(id) DESC",
+                                  version_ == 1 ? kModelColumnV1 : kModelColumn));
+    std::vector<int64_t> ids;
+    while (s.Step()) ids.push_back(s.Int(0));
+    return ids;
+  } catch (const SqliteError& e) {
+    Rethrow(e, "read");
+  }
+}
+
+void History::SetResultsFile(int64_t run, const std::string& path) {
+  try {
+    SqliteTransaction tx(db_.get());
+    SqliteStatement s(*db_, "UPDATE runs SET results_file = ? WHERE id = ?");
+    s.Bind(1, path).Bind(2, run).Run();
+    tx.Commit();
+  } catch (const SqliteError& e) {
+    Rethrow(e, "record the results file in");
   }
 }
 
@@ -505,6 +604,7 @@ RunResult History::LoadRun(int64_t id) const {
       run.parameter_set = r.parameter_set;
       run.parameter_hash = r.parameter_hash;
       run.wall_time = r.wall_time;
+      run.model = r.model;
     }
     std::map<std::string, size_t> index;
     {

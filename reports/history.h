@@ -44,9 +44,11 @@ struct HistoryRun {
   std::string parameter_hash;
   std::string rating_hash;
   double wall_time = 0;  // s
-  int tests = 0, passed = 0, failed = 0, not_rated = 0, errored = 0;
-  int recorded_tests = 0;       // test rows present (all of them for a finished run)
-  std::optional<double> score;  // overall biofidelity score
+  int tests = 0, passed = 0, failed = 0, not_rated = 0, errored = 0, not_run = 0;
+  int recorded_tests = 0;           // test rows present (all of them for a finished run)
+  validation::ModelIdentity model;  // which model's responses were rated
+  std::string results_file;         // where its results.json was written; "" unknown
+  std::optional<double> score;      // overall biofidelity score
   bool complete() const { return !finished.empty(); }
 };
 
@@ -67,9 +69,14 @@ struct HistoryOptions {
 // HistoryOptions with busy_timeout_ms from BIOFID_HISTORY_TIMEOUT_MS when set (scripts, tests).
 HistoryOptions HistoryOptionsFromEnvironment();
 
+// Models are kept apart: every run records its model (name, version, description, source),
+// and trends and the gate's baseline are per model, by name (a model's versions are one line
+// of runs, so that a new version is compared with the last run of the one before).
 class History {
  public:
-  static constexpr int kSchemaVersion = 1;
+  // 2: the model of each run, its results file, not run counts. A version 1 file is upgraded
+  // in place (one transaction) when opened for writing, and read as it is otherwise.
+  static constexpr int kSchemaVersion = 2;
   enum Mode { kRead, kWrite };  // kWrite creates the file (and its folder) when missing
 
   History(const std::filesystem::path& path, Mode mode, HistoryOptions options = {});
@@ -90,12 +97,20 @@ class History {
 
   std::vector<HistoryRun> ListRuns(int limit) const;  // newest first; limit <= 0: all
   HistoryRun GetRun(int64_t id) const;                // InputError when there is no such run
-  // One test's scores in the last `runs` finished runs, oldest first.
-  std::vector<TrendPoint> LoadTrend(const std::string& test_id, int runs) const;
-  // Scores of every test in the last `runs` finished runs.
-  Trends LoadTrends(int runs) const;
-  // The newest finished run other than the one with uid `exclude_uid`.
-  std::optional<int64_t> LatestFinishedRun(const std::string& exclude_uid) const;
+  // One test's scores in the last `runs` finished runs of `model` (a name; "": every model),
+  // oldest first.
+  std::vector<TrendPoint> LoadTrend(const std::string& test_id,
+                                    int runs,
+                                    const std::string& model) const;
+  // Scores of every test in the last `runs` finished runs of `model` ("": every model).
+  Trends LoadTrends(int runs, const std::string& model) const;
+  // The newest finished run of `model` ("": any) other than the one with uid `exclude_uid`.
+  std::optional<int64_t> LatestFinishedRun(const std::string& exclude_uid,
+                                           const std::string& model) const;
+  // The newest finished run of each model, newest first.
+  std::vector<int64_t> LatestRunPerModel() const;
+  // Where a run's results.json was written (RunSession does, once it is written).
+  void SetResultsFile(int64_t run, const std::string& path);
   // A recorded run as a RunResult holding what the history keeps: per test the status, score,
   // gate and the rating scores (no curves). InputError when there is no such run.
   RunResult LoadRun(int64_t id) const;
@@ -104,6 +119,9 @@ class History {
 
  private:
   [[noreturn]] void Rethrow(const SqliteError& e, const std::string& what) const;
+  std::string RunColumns() const;
+  std::string FinishedRuns()
+      const;  // SQL of the finished runs of a model; binds model, model, limit
   void CheckSchema(Mode mode);
   int64_t InsertRunRow(const RunResult& header);
   void InsertTests(int64_t run, const std::vector<const validation::CaseResult*>& tests);
@@ -112,6 +130,7 @@ class History {
   std::filesystem::path path_;
   HistoryOptions options_;
   std::unique_ptr<SqliteDb> db_;
+  int version_ = kSchemaVersion;  // of the file: 1 when a version 1 file is only read
 };
 
 }  // namespace biofid::reports

@@ -177,6 +177,8 @@ std::string IndexHtml(const RunResult& run, const ReportOptions& options) {
 
 }  // namespace
 
+const char* HtmlReportStyle() { return kStyle; }
+
 std::string RenderHtmlReport(const RunResult& run, const ReportOptions& options) {
   std::string h =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"

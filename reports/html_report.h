@@ -7,7 +7,7 @@
 // score over past runs, and the reason where it errored. Layout: docs/report.md.
 //
 //   RunResult run = ReadResults("out/results.json");
-//   Trends trends = History("out/history.sqlite", History::kRead).LoadTrends(30);
+//   Trends trends = History("out/history.sqlite", History::kRead).LoadTrends(30, run.model.name);
 //   WriteHtmlReport(run, "out/report", {.trends = &trends});   // out/report/index.html
 #pragma once
 
@@ -29,6 +29,9 @@ std::string RenderHtmlReport(const RunResult& run, const ReportOptions& options 
 void WriteHtmlReport(const RunResult& run,
                      const std::filesystem::path& out_dir,
                      const ReportOptions& options = {});
+
+// The report's style sheet (shared by the single-run and the model comparison pages).
+const char* HtmlReportStyle();
 
 // One test's <section class="test" id="test-ID"> (reports/html_test_section.cc).
 std::string RenderHtmlTestSection(const validation::CaseResult& test,

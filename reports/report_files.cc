@@ -11,6 +11,7 @@
 #include "core/diagnostics.h"
 #include "reports/junit_xml.h"
 #include "reports/markdown_report.h"
+#include "reports/model_comparison.h"
 
 namespace biofid::reports {
 namespace {
@@ -60,12 +61,9 @@ void WritePlots(const fs::path& dir,
   }
 }
 
-}  // namespace
-
-ReportFiles WriteReport(const RunResult& run,
-                        const fs::path& out_dir,
-                        const ReportOptions& options,
-                        const fs::path& junit) {
+// The report's files written as one unit, whatever page they hold.
+template <class Render>
+ReportFiles WriteFolder(const fs::path& out_dir, const fs::path& junit, Render render) {
   ReportFiles files{.html = out_dir / "index.html",
                     .markdown = out_dir / "report.md",
                     .junit = junit.empty() ? out_dir / "junit.xml" : junit,
@@ -73,9 +71,9 @@ ReportFiles WriteReport(const RunResult& run,
   const fs::path junit_inside = Inside(files.junit, out_dir);
   RefuseForeignContent(out_dir, junit_inside);
   if (junit_inside.empty()) CheckWritable(files.junit);  // fails before the folder changes
-  const std::string html = RenderHtmlReport(run, options);
-  const MarkdownReport md = RenderMarkdownReport(run, options);
-  const std::string xml = RenderJUnitXml(run);
+  std::string html, xml;
+  MarkdownReport md;
+  render(&html, &md, &xml);
 
   AtomicFolder folder(out_dir);
   const fs::path& staged = folder.staging();
@@ -99,6 +97,29 @@ ReportFiles WriteReport(const RunResult& run,
   files.plots = md.plots.size();
   files.html_bytes = html.size();
   return files;
+}
+
+}  // namespace
+
+ReportFiles WriteReport(const RunResult& run,
+                        const fs::path& out_dir,
+                        const ReportOptions& options,
+                        const fs::path& junit) {
+  return WriteFolder(out_dir, junit, [&](std::string* html, MarkdownReport* md, std::string* xml) {
+    *html = RenderHtmlReport(run, options);
+    *md = RenderMarkdownReport(run, options);
+    *xml = RenderJUnitXml(run);
+  });
+}
+
+ReportFiles WriteComparisonReport(const std::vector<ComparedRun>& runs,
+                                  const fs::path& out_dir,
+                                  const fs::path& junit) {
+  return WriteFolder(out_dir, junit, [&](std::string* html, MarkdownReport* md, std::string* xml) {
+    *html = RenderComparisonHtml(runs);
+    *md = RenderComparisonMarkdown(runs);
+    *xml = RenderJUnitXml(runs.front().run);
+  });
 }
 
 }  // namespace biofid::reports

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "reports/html_report.h"
 
@@ -30,5 +31,12 @@ ReportFiles WriteReport(const RunResult& run,
                         const std::filesystem::path& out_dir,
                         const ReportOptions& options = {},
                         const std::filesystem::path& junit = {});
+
+struct ComparedRun;
+// Several models side by side (reports/model_comparison.h), in the same files; the JUnit file
+// is the first run's.
+ReportFiles WriteComparisonReport(const std::vector<ComparedRun>& runs,
+                                  const std::filesystem::path& out_dir,
+                                  const std::filesystem::path& junit = {});
 
 }  // namespace biofid::reports

@@ -89,6 +89,11 @@ FinishedRun RunSession::Finish(RunResult run) {
     try {
       s.recorder->Finish(run);
       done.history_run = s.recorder->run();
+      // where the run's curves are, for a report of several models from the history
+      if (!write_error) {
+        s.history->SetResultsFile(done.history_run,
+                                  std::filesystem::absolute(s.options.results).string());
+      }
     } catch (const InputError& e) {
       std::vector<Diagnostic> d = e.diagnostics();
       if (write_error) {

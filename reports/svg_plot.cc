@@ -8,6 +8,11 @@
 namespace biofid::reports {
 namespace {
 
+std::string DashOf(const PlotSeries& s) {
+  if (!s.dash_array.empty()) return fmt::format(" stroke-dasharray=\"{}\"", s.dash_array);
+  return s.dashed ? " stroke-dasharray=\"6 4\"" : "";
+}
+
 struct Range {
   double lo = HUGE_VAL, hi = -HUGE_VAL;
   void Add(double v) {
@@ -285,7 +290,7 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
           s.color,
           s.width,
           s.opacity,
-          s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+          DashOf(s));
     }
     if (s.markers) {
       svg += fmt::format("<g fill=\"{}\">", s.color);
@@ -352,7 +357,7 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
           s.color,
           s.width,
           s.opacity,
-          s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+          DashOf(s));
     }
     if (s.markers)
       svg += fmt::format(

@@ -36,6 +36,7 @@ struct PlotSeries {
   std::string color = kModelColor;
   double width = 1.5;
   bool dashed = false;
+  std::string dash_array;  // SVG stroke-dasharray, e.g. "2 3" (a model's line); wins over dashed
   double opacity = 1.0;
   bool in_legend = true;
   bool line = true;                       // false: markers only

@@ -57,17 +57,21 @@ void AddSpecimens(const corridors::SpecimenSet& set, const Axis& ax, const Axis&
   }
 }
 
+PlotSeries ModelSeries(const ModelLine& m, std::vector<double> x, std::vector<double> y) {
+  PlotSeries s{
+      .x = std::move(x), .y = std::move(y), .label = m.label, .color = m.color, .width = 2};
+  s.dash_array = m.dash_array;
+  return s;
+}
+
 void AddModel(
-    const CaseResult& t, const CorridorResult& c, const Axis& ax, const Axis& ay, Plot* p) {
-  const auto* y = FindChannel(t, c.y);
-  const auto* x = c.x == "time" ? y : FindChannel(t, c.x);
+    const ModelLine& m, const CorridorResult& c, const Axis& ax, const Axis& ay, Plot* p) {
+  if (m.test == nullptr) return;
+  const auto* y = FindChannel(*m.test, c.y);
+  const auto* x = c.x == "time" ? y : FindChannel(*m.test, c.x);
   if (!x || !y) return;
   const auto& xs = c.x == "time" ? y->response.time : x->response.value;
-  p->series.push_back({.x = Scaled(xs, ax.factor),
-                       .y = Scaled(y->response.value, ay.factor),
-                       .label = "model",
-                       .color = kModelColor,
-                       .width = 2});
+  p->series.push_back(ModelSeries(m, Scaled(xs, ax.factor), Scaled(y->response.value, ay.factor)));
 }
 
 // The response over time (with the target box when the peak has a time) for a peak target.
@@ -75,8 +79,13 @@ void AddPeakTarget(const CaseResult& t,
                    const CorridorResult& c,
                    const corridors::PeakTarget& k,
                    const Axis& ay,
+                   const std::vector<ModelLine>& models,
                    Plot* p) {
-  const auto* y = FindChannel(t, c.y);
+  const validation::ChannelResult* y = nullptr;
+  for (const ModelLine& m : models) {
+    if (y == nullptr && m.test != nullptr) y = FindChannel(*m.test, c.y);
+  }
+  if (y == nullptr) y = FindChannel(t, c.y);
   double t0 = 0, t1 = 0.1;
   if (y && y->response.size() > 1) {
     t0 = y->response.time.front();
@@ -92,19 +101,20 @@ void AddPeakTarget(const CaseResult& t,
                          .color = kCorridorFill,
                          .opacity = 0.35,
                          .label = "peak target ±1 SD"});
-  if (y) {
-    p->series.push_back({.x = Scaled(y->response.time, 1e-3),
-                         .y = Scaled(y->response.value, ay.factor),
-                         .label = "model",
-                         .color = kModelColor,
-                         .width = 2});
+  for (const ModelLine& m : models) {
+    const auto* r = m.test ? FindChannel(*m.test, c.y) : nullptr;
+    if (r) {
+      p->series.push_back(
+          ModelSeries(m, Scaled(r->response.time, 1e-3), Scaled(r->response.value, ay.factor)));
+    }
   }
 }
 
 Plot CorridorPlot(const CaseResult& t,
                   const CorridorResult& c,
                   const std::vector<const CorridorResult*>& overlays,
-                  int n) {
+                  int n,
+                  const std::vector<ModelLine>& models) {
   const bool peak = c.kind == "peak";
   const Axis ax = peak ? AxisFor(t, "time") : AxisFor(t, c.x), ay = AxisFor(t, c.y);
   Plot p{.id = fmt::format("{}-{}", t.id, n),
@@ -145,9 +155,11 @@ Plot CorridorPlot(const CaseResult& t,
         c.corridor->shape);
   }
   if (peak) {
-    if (c.corridor) AddPeakTarget(t, c, std::get<corridors::PeakTarget>(c.corridor->shape), ay, &p);
+    if (c.corridor) {
+      AddPeakTarget(t, c, std::get<corridors::PeakTarget>(c.corridor->shape), ay, models, &p);
+    }
   } else {
-    AddModel(t, c, ax, ay, &p);
+    for (const ModelLine& m : models) AddModel(m, c, ax, ay, &p);
   }
   return p;
 }
@@ -159,21 +171,41 @@ std::string UidOrThisRun(const std::string& run_id) {
 
 bool IsBand(const CorridorResult& c) { return c.kind == "time_band" || c.kind == "xy_band"; }
 
-Plot SweepPlot(const CaseResult& t, const validation::SweepResult& s, int n) {
+const validation::SweepResult* FindSweep(const CaseResult* t, const std::string& id) {
+  if (t == nullptr) return nullptr;
+  for (const auto& s : t->sweeps) {
+    if (s.id == id) return &s;
+  }
+  return nullptr;
+}
+
+Plot SweepPlot(const CaseResult& t,
+               const validation::SweepResult& s,
+               int n,
+               const std::vector<ModelLine>& models) {
   const double fx = FactorOf(s.x_unit, s.x_dimension), fy = FactorOf(s.y_unit, s.y_dimension);
   Plot p{.id = fmt::format("{}-{}", t.id, n),
          .kind = "sweep",
          .title = s.description.empty() ? s.id : s.description,
          .x_label = UnitLabel(s.x_name, s.x_unit, s.x_dimension),
          .y_label = UnitLabel(s.y_name, s.y_unit, s.y_dimension)};
-  PlotSeries model{.label = "model", .color = kModelColor, .width = 2, .markers = true};
   PlotSeries target{
       .label = "experiment (mean)", .color = kTargetColor, .line = false, .markers = true};
   PlotErrorBars spread{.color = kTargetColor, .label = "experiment spread"};
+  std::vector<PlotSeries> lines;
+  for (const ModelLine& m : models) {
+    const validation::SweepResult* mine = FindSweep(m.test, s.id);
+    if (mine == nullptr) continue;
+    PlotSeries line = ModelSeries(m, {}, {});
+    line.markers = true;
+    for (const auto& q : mine->points) {
+      line.x.push_back(q.x / fx);
+      line.y.push_back(q.model / fy);
+      line.point_titles.push_back(fmt::format("{}: {} {:.4g}", q.label, m.label, q.model / fy));
+    }
+    lines.push_back(std::move(line));
+  }
   for (const auto& q : s.points) {
-    model.x.push_back(q.x / fx);
-    model.y.push_back(q.model / fy);
-    model.point_titles.push_back(fmt::format("{}: model {:.4g}", q.label, q.model / fy));
     if (q.target) {
       target.x.push_back(q.x / fx);
       target.y.push_back(*q.target / fy);
@@ -187,7 +219,7 @@ Plot SweepPlot(const CaseResult& t, const validation::SweepResult& s, int n) {
   }
   if (!spread.x.empty()) p.error_bars.push_back(std::move(spread));
   if (!target.x.empty()) p.series.push_back(std::move(target));
-  p.series.push_back(std::move(model));
+  for (auto& line : lines) p.series.push_back(std::move(line));
   return p;
 }
 
@@ -209,7 +241,23 @@ Axis AxisFor(const CaseResult& test, const std::string& name) {
   return {1.0, name};
 }
 
+ModelLine ModelStyle(size_t n) {
+  // Okabe-Ito colours the corridors do not use, each model with its own dashes as well
+  static const std::pair<const char*, const char*> kStyles[] = {{kModelColor, ""},
+                                                                {"#CC79A7", "7 3"},
+                                                                {"#E69F00", "2 2"},
+                                                                {"#000000", "9 3 2 3"},
+                                                                {"#666666", "1 3"}};
+  const auto& [color, dash] = kStyles[n % std::size(kStyles)];
+  return {.test = nullptr, .label = "", .color = color, .dash_array = dash};
+}
+
 std::vector<Plot> MakeTestPlots(const CaseResult& t) {
+  return MakeComparisonPlots(
+      t, {{.test = &t, .label = "model", .color = kModelColor, .dash_array = ""}});
+}
+
+std::vector<Plot> MakeComparisonPlots(const CaseResult& t, const std::vector<ModelLine>& models) {
   std::vector<Plot> plots;
   int n = 0;
   for (const auto& c : t.corridors) {
@@ -225,11 +273,13 @@ std::vector<Plot> MakeTestPlots(const CaseResult& t) {
           });
       if (joined) continue;
     }
-    const bool has_model = FindChannel(t, c.y) != nullptr;
+    const bool has_model = std::any_of(models.begin(), models.end(), [&](const ModelLine& m) {
+      return m.test != nullptr && FindChannel(*m.test, c.y) != nullptr;
+    });
     if (!c.corridor && !has_model) continue;  // nothing to draw
-    plots.push_back(CorridorPlot(t, c, overlays, ++n));
+    plots.push_back(CorridorPlot(t, c, overlays, ++n, models));
   }
-  for (const auto& s : t.sweeps) plots.push_back(SweepPlot(t, s, ++n));
+  for (const auto& s : t.sweeps) plots.push_back(SweepPlot(t, s, ++n, models));
   return plots;
 }
 

@@ -31,6 +31,22 @@ Axis AxisFor(const validation::CaseResult& test, const std::string& name);
 // Plot ids are "<test id>-<n>"; kinds "corridor" and "sweep".
 std::vector<Plot> MakeTestPlots(const validation::CaseResult& test);
 
+// One model's line in the plots of several models side by side.
+struct ModelLine {
+  const validation::CaseResult* test = nullptr;  // this model's result of the test, or none
+  std::string label;                             // e.g. "SAFER HBM 11.0"
+  std::string color = kModelColor;
+  std::string dash_array;  // "" solid
+};
+// The colour and dashes of the n-th model (Okabe-Ito colours the corridors do not use, each
+// with its own dashes so that colour is not the only cue).
+ModelLine ModelStyle(size_t n);
+
+// The plots of `reference` (its corridors, specimens, sweeps' targets) with one line per model
+// (a model without the test or its curves draws none). MakeTestPlots is this with one model.
+std::vector<Plot> MakeComparisonPlots(const validation::CaseResult& reference,
+                                      const std::vector<ModelLine>& models);
+
 // The points of a test's trend: the history's, with this run's score appended when the
 // history does not hold this run (matched by run id).
 std::vector<TrendPoint> TrendWithCurrent(const validation::CaseResult& test,

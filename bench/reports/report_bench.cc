@@ -55,7 +55,7 @@ void Report(benchmark::State& state, const RunResult& source, const std::string&
   size_t bytes = 0;
   for (auto _ : state) {
     const RunResult run = ReadResults(dir / "results.json");
-    const Trends trends = History(dir / "history.sqlite", History::kRead).LoadTrends(30);
+    const Trends trends = History(dir / "history.sqlite", History::kRead).LoadTrends(30, "");
     const ReportFiles files =
         WriteReport(run, dir / "report", {.trends = &trends, .history_file = "history.sqlite"});
     bytes = files.html_bytes;
@@ -93,7 +93,7 @@ void BM_Part(benchmark::State& state) {
   const RunResult source = testing::MakeSampleRun({.copies = 60, .samples = 3001});
   const fs::path dir = Prepare(source, "parts");
   const RunResult run = ReadResults(dir / "results.json");
-  const Trends trends = History(dir / "history.sqlite", History::kRead).LoadTrends(30);
+  const Trends trends = History(dir / "history.sqlite", History::kRead).LoadTrends(30, "");
   const ReportOptions options{.trends = &trends, .history_file = "history.sqlite"};
   const std::string text = ReadFile(dir / "results.json");
   for (auto _ : state) {
@@ -102,7 +102,8 @@ void BM_Part(benchmark::State& state) {
         benchmark::DoNotOptimize(ReadResults(dir / "results.json"));
         break;
       case 1:
-        benchmark::DoNotOptimize(History(dir / "history.sqlite", History::kRead).LoadTrends(30));
+        benchmark::DoNotOptimize(
+            History(dir / "history.sqlite", History::kRead).LoadTrends(30, ""));
         break;
       case 2:
         benchmark::DoNotOptimize(RenderHtmlReport(run, options));

@@ -85,7 +85,7 @@ TEST_CASE("the history is created on first use and reads back what was recorded"
   REQUIRE(runs[0].score.has_value());
   CHECK(*runs[0].score == Approx(*OverallScore(Run("b", 0.01))));
 
-  const Trends trends = h.LoadTrends(10);
+  const Trends trends = h.LoadTrends(10, "");
   const auto& trend = trends.at("sample_time_band_000");
   REQUIRE(trend.size() == 2);
   CHECK(trend[0].run == 1);
@@ -93,7 +93,7 @@ TEST_CASE("the history is created on first use and reads back what was recorded"
   CHECK(*trend[1].score == Approx(0.87));
   CHECK_FALSE(trends.at("sample_errored_000")[0].score.has_value());
   CHECK(trends.at("sample_errored_000")[0].status == "errored");
-  CHECK(h.LoadTrends(1).at("sample_time_band_000").size() == 1);
+  CHECK(h.LoadTrends(1, "").at("sample_time_band_000").size() == 1);
 
   const RunResult back = h.LoadRun(1);
   CHECK(back.run_id == "a");
@@ -120,7 +120,7 @@ TEST_CASE("recording a run again replaces it instead of adding a second copy") {
   const auto runs = h.ListRuns(0);
   REQUIRE(runs.size() == 1);
   CHECK(runs[0].recorded_tests == 6);
-  CHECK(*h.LoadTrends(5).at("sample_time_band_000").back().score == Approx(0.91));
+  CHECK(*h.LoadTrends(5, "").at("sample_time_band_000").back().score == Approx(0.91));
 }
 
 TEST_CASE("a run recorded test by test shows as interrupted until it is finished") {
@@ -135,16 +135,16 @@ TEST_CASE("a run recorded test by test shows as interrupted until it is finished
     CHECK_FALSE(runs[0].complete());
     CHECK(runs[0].recorded_tests == 2);
     // trends and baselines use finished runs only
-    CHECK(h.LoadTrends(10).at("sample_time_band_000").size() == 1);
-    CHECK(h.LatestFinishedRun("") == 1);
+    CHECK(h.LoadTrends(10, "").at("sample_time_band_000").size() == 1);
+    CHECK(h.LatestFinishedRun("", "") == 1);
   }
   h.FinishRun(id, run);
   const auto runs = h.ListRuns(0);
   CHECK(runs[0].complete());
   CHECK(runs[0].recorded_tests == 6);
-  CHECK(h.LatestFinishedRun("") == id);
-  CHECK(h.LatestFinishedRun("now") == 1);
-  CHECK(h.LoadTrends(10).at("sample_time_band_000").size() == 2);
+  CHECK(h.LatestFinishedRun("", "") == id);
+  CHECK(h.LatestFinishedRun("now", "") == 1);
+  CHECK(h.LoadTrends(10, "").at("sample_time_band_000").size() == 2);
 }
 
 TEST_CASE("the recorder writes tests from other threads and finishes the run") {
