@@ -8,6 +8,7 @@
 
 #include "core/check.h"
 #include "core/interpolate.h"
+#include "validation/readers/dynasaur_reader.h"
 #include "validation/readers/formats.h"
 #include "validation/responses/rating_window.h"
 
@@ -119,6 +120,15 @@ double Factor(const std::string& stated,
                               : "declare `unit:` for the channel or the set's `units:`"});
 }
 
+// A file's unit in core/units.h notation: Dynasaur states pint expressions ("kilogram *
+// millimeter / millisecond ** 2"); one with a unit biofid does not know is kept as written (and
+// then refused with the reason).
+std::string Stated(const std::string& format, const std::string& unit) {
+  if (format != "dynasaur" || unit.empty()) return unit;
+  const std::string converted = readers::DynasaurUnit(unit);
+  return converted.empty() ? unit : converted;
+}
+
 // `value` of (time, value) on `grid` (all of it inside the curve's span).
 std::vector<double> OnGrid(const std::vector<double>& time,
                            const std::vector<double>& value,
@@ -192,7 +202,9 @@ class ChannelBuilder {
       const double sys_time = set_.units ? set_.units->time : 0.0;
       const double sys_value = set_.units ? set_.units->FactorOf(dimension) : 0.0;
       const bool sys = set_.units.has_value();
-      const double ft = Factor(raw.time_unit,
+      const std::string time_unit = Stated(term.format, raw.time_unit);
+      const std::string value_unit = Stated(term.format, raw.unit);
+      const double ft = Factor(time_unit,
                                recipe.time_unit,
                                Dimension::Time(),
                                sys ? &sys_time : nullptr,
@@ -200,7 +212,7 @@ class ChannelBuilder {
                                raw,
                                &warnings_);
       const double fv = Factor(
-          raw.unit, term.unit, dimension, sys ? &sys_value : nullptr, "values", raw, &warnings_);
+          value_unit, term.unit, dimension, sys ? &sys_value : nullptr, "values", raw, &warnings_);
       Signal p{.name = raw.label(), .dimension = dimension, .time = raw.time, .value = raw.value};
       for (double& t : p.time) t *= ft;
       for (double& v : p.value) v *= fv;
