@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   biofid::cli::AddLintCommand(app, &exit_code);
   biofid::cli::AddRunCommand(app, &exit_code);
   biofid::cli::AddRateCommand(app, &exit_code);
+  biofid::cli::AddImportCommand(app, &exit_code);
   biofid::cli::AddReportCommand(app, &exit_code);
   biofid::cli::AddGateCommand(app, &exit_code);
   biofid::cli::AddHistoryCommand(app, &exit_code);

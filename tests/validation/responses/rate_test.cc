@@ -68,9 +68,9 @@ TEST_CASE("rate on the responses run exported scores what run scored, in every e
   for (const std::string format : {"iso-mme", "csv"}) {
     INFO(format);
     const TestDir dir("rate_export");
-    const CommandRun run = RunBiofid("run --quiet --out " + Quoted(dir / "run") +
-                                     " --export-responses " + Quoted(dir / "set") +
-                                     " --format " + format);
+    const CommandRun run =
+        RunBiofid("run --quiet --out " + Quoted(dir / "run") + " --export-responses " +
+                  Quoted(dir / "set") + " --format " + format);
     INFO(run.output);
     REQUIRE(run.exit_code == 0);
     const CommandRun rate = RunBiofid("rate --quiet --responses " + Quoted(dir / "set") +
@@ -98,13 +98,13 @@ TEST_CASE("the example response set rates to the scores run gives, the rest not 
   const fs::path example = SourceDir() / "examples" / "responses";
   const TestDir dir("rate_example");
   // the generating command of examples/README.md, but into a temporary folder
-  const CommandRun run = RunBiofid("run --quiet --only 'lebarbe2012_hub*' --out " +
-                                   Quoted(dir / "run") + " --export-responses " +
-                                   Quoted(dir / "set"));
+  const CommandRun run =
+      RunBiofid("run --quiet --only 'lebarbe2012_hub*' --out " + Quoted(dir / "run") +
+                " --export-responses " + Quoted(dir / "set"));
   INFO(run.output);
   REQUIRE(run.exit_code == 0);
-  const CommandRun rate = RunBiofid("rate --quiet --responses " + Quoted(example) + " --out " +
-                                    Quoted(dir / "rate"));
+  const CommandRun rate =
+      RunBiofid("rate --quiet --responses " + Quoted(example) + " --out " + Quoted(dir / "rate"));
   INFO(rate.output);
   REQUIRE(rate.exit_code == 0);
   const reports::RunResult ran = reports::ReadResults(dir / "run" / "results.json");
@@ -112,8 +112,9 @@ TEST_CASE("the example response set rates to the scores run gives, the rest not 
   REQUIRE(ran.tests.size() == 2);
   const auto by_id = ById(rated);
   for (const auto& t : ran.tests) {
-    INFO("if biofid's model or catalog changed on purpose, regenerate the example with the "
-         "command in examples/README.md");
+    INFO(
+        "if biofid's model or catalog changed on purpose, regenerate the example with the "
+        "command in examples/README.md");
     REQUIRE(t.score.has_value());
     CheckSameScores(t, *by_id.at(t.id));
   }
@@ -127,7 +128,8 @@ TEST_CASE("the example response set rates to the scores run gives, the rest not 
   }
   CHECK(not_run == static_cast<int>(rated.tests.size()) - 2);
   CHECK(reports::CountStatuses(rated.tests).not_run == not_run);
-  CHECK(reports::CountStatuses(rated.tests).passed + reports::CountStatuses(rated.tests).failed == 2);
+  CHECK(reports::CountStatuses(rated.tests).passed + reports::CountStatuses(rated.tests).failed ==
+        2);
   // lint reads every file of the example
   const CommandRun lint = RunBiofid("lint --responses " + Quoted(example));
   INFO(lint.output);
@@ -139,11 +141,11 @@ TEST_CASE("a covered test whose channel file is missing errors alone, naming tes
   REQUIRE(RunBiofid("run --quiet --only 'lebarbe2012_hub*' --out " + Quoted(dir / "run") +
                     " --export-responses " + Quoted(dir / "set"))
               .exit_code == 0);
-  const fs::path gone = dir / "set" / "lebarbe2012_hub_6_7ms" / "Channel" /
-                        "lebarbe2012_hub_6_7ms.002";
+  const fs::path gone =
+      dir / "set" / "lebarbe2012_hub_6_7ms" / "Channel" / "lebarbe2012_hub_6_7ms.002";
   REQUIRE(fs::remove(gone));
-  const CommandRun rate = RunBiofid("rate --quiet --responses " + Quoted(dir / "set") +
-                                    " --out " + Quoted(dir / "rate"));
+  const CommandRun rate = RunBiofid("rate --quiet --responses " + Quoted(dir / "set") + " --out " +
+                                    Quoted(dir / "rate"));
   INFO(rate.output);
   CHECK(rate.exit_code == 1);  // an errored test is a negative verdict, not bad input
   const reports::RunResult rated = reports::ReadResults(dir / "rate" / "results.json");
@@ -172,8 +174,8 @@ TEST_CASE("a response set naming a test the catalog lacks is refused with a did-
             "    file: a.csv\n"
             "    channels:\n"
             "      impactor_force: {entity: force}\n");
-  const CommandRun rate = RunBiofid("rate --quiet --responses " + Quoted(dir / "set") +
-                                    " --out " + Quoted(dir / "rate"));
+  const CommandRun rate = RunBiofid("rate --quiet --responses " + Quoted(dir / "set") + " --out " +
+                                    Quoted(dir / "rate"));
   INFO(rate.output);
   CHECK(rate.exit_code == 2);
   CHECK_THAT(rate.output, Contains("responses.yaml:5:5: tests.lebarbe2012_hub_4.3mps"));
