@@ -1,3 +1,7 @@
 # The whole shipped catalog: loading (lint) and running it with the built-in solver.
 add_executable(bench_catalog catalog_bench.cc)
 target_link_libraries(bench_catalog PRIVATE biofid_options biofid_validation benchmark::benchmark)
+
+# `biofid rate` on the whole catalog (exported by the built-in solver) against `biofid run`.
+add_executable(bench_rate rate_bench.cc)
+target_link_libraries(bench_rate PRIVATE biofid_options biofid_validation benchmark::benchmark)
