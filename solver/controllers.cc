@@ -142,8 +142,7 @@ void CalcControllers(const Model& m,
       const Model&, const Parameters<T>&, double, const Workspace<T>&, State<T>*); \
   template void internal::CalcControllers<T>(                                      \
       const Model&, const internal::P<T>&, const State<T>&, double, const T*, T*, Workspace<T>*);
-BIOFID_INSTANTIATE(double)
-BIOFID_INSTANTIATE(Jet)
+BIOFID_INSTANTIATE_ON_SCALARS(BIOFID_INSTANTIATE)
 #undef BIOFID_INSTANTIATE
 
 }  // namespace biofid::solver

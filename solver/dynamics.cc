@@ -581,8 +581,7 @@ std::string StateName(const Model& model, int i) {
   template void internal::PathGeometry<T>(int, const Workspace<T>&, T*, T*);                     \
   template void internal::ApplyPathTension<T>(                                                   \
       const Model&, const std::vector<PointRef>&, const T&, Workspace<T>*);
-BIOFID_INSTANTIATE(double)
-BIOFID_INSTANTIATE(Jet)
+BIOFID_INSTANTIATE_ON_SCALARS(BIOFID_INSTANTIATE)
 #undef BIOFID_INSTANTIATE
 
 }  // namespace biofid::solver

@@ -196,8 +196,7 @@ void CalcLoads(const Model& m, const P<T>& p, double t, Workspace<T>* ws) {
   template void CalcBelts<T>(                                                                    \
       const Model&, const P<T>&, const State<T>&, const T*, T*, Workspace<T>*);                  \
   template void CalcLoads<T>(const Model&, const P<T>&, double, Workspace<T>*);
-BIOFID_INSTANTIATE(double)
-BIOFID_INSTANTIATE(Jet)
+BIOFID_INSTANTIATE_ON_SCALARS(BIOFID_INSTANTIATE)
 #undef BIOFID_INSTANTIATE
 
 }  // namespace biofid::solver::internal

@@ -336,9 +336,12 @@ class Compiler {
   void CompileBodies(const file::ModelFile& f);
   void CompileElements(const file::ModelFile& f);
   void CompileMuscles(const file::ModelFile& f);
-  void CompileContactsBelts(const file::ModelFile& f);
+  void CompileContacts(const file::ModelFile& f);
+  void CompileBelts(const file::ModelFile& f);
+  void CompileLoads(const file::ModelFile& f);
   void CompileControllers(const file::ModelFile& f);
   void CompileOutputs(const file::ModelFile& f);
+  void CompileSimulation(const file::SimulationFile& sim);
   bool SumTerms(const file::OutputFile& o, const std::string& key, Output* out);
   void CompileBeam(const file::BeamFile& b);
 

@@ -101,31 +101,34 @@ void Compiler::Compile(const file::ModelFile& f, const ParameterTable* base) {
   CompileBodies(f);
   CompileElements(f);
   CompileMuscles(f);
-  CompileContactsBelts(f);
+  CompileContacts(f);
+  CompileBelts(f);
+  CompileLoads(f);
   CompileControllers(f);
   CompileOutputs(f);
-  if (f.simulation) {
-    const file::SimulationFile& sim = *f.simulation;
-    SimulateOptions& o = m_->simulation;
-    o.duration = sim.duration;
-    o.step = sim.step;
-    o.output_interval = sim.output_interval;
-    o.integrator = sim.integrator == "adaptive"              ? Integrator::kAdaptive
-                   : sim.integrator == "semi_implicit_euler" ? Integrator::kSemiImplicitEuler
-                                                             : Integrator::kRk4;
-    o.relative_tolerance = sim.relative_tolerance;
-    o.absolute_tolerance = sim.absolute_tolerance;
-    o.max_step = sim.max_step;
-    o.max_wall_time = sim.max_wall_time;
-    o.max_steps = sim.max_steps;
-    o.settling_time = sim.settling_time;
-    if (o.integrator != Integrator::kAdaptive) {
-      const double ratio = o.output_interval / o.step;
-      if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
-        Error("simulation.output_interval",
-              fmt::format("{} s", o.output_interval),
-              fmt::format("must be a whole multiple of the step {} s", o.step));
-      }
+  if (f.simulation) CompileSimulation(*f.simulation);
+}
+
+void Compiler::CompileSimulation(const file::SimulationFile& sim) {
+  SimulateOptions& o = m_->simulation;
+  o.duration = sim.duration;
+  o.step = sim.step;
+  o.output_interval = sim.output_interval;
+  o.integrator = sim.integrator == "adaptive"              ? Integrator::kAdaptive
+                 : sim.integrator == "semi_implicit_euler" ? Integrator::kSemiImplicitEuler
+                                                           : Integrator::kRk4;
+  o.relative_tolerance = sim.relative_tolerance;
+  o.absolute_tolerance = sim.absolute_tolerance;
+  o.max_step = sim.max_step;
+  o.max_wall_time = sim.max_wall_time;
+  o.max_steps = sim.max_steps;
+  o.settling_time = sim.settling_time;
+  if (o.integrator != Integrator::kAdaptive) {
+    const double ratio = o.output_interval / o.step;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
+      Error("simulation.output_interval",
+            fmt::format("{} s", o.output_interval),
+            fmt::format("must be a whole multiple of the step {} s", o.step));
     }
   }
 }

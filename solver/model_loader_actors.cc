@@ -139,7 +139,7 @@ void Compiler::CompileMuscles(const file::ModelFile& f) {
   }
 }
 
-void Compiler::CompileContactsBelts(const file::ModelFile& f) {
+void Compiler::CompileContacts(const file::ModelFile& f) {
   for (size_t i = 0; i < f.contacts.size(); ++i) {
     const auto& c = f.contacts[i];
     const std::string key = fmt::format("contacts[{}]", i);
@@ -249,6 +249,9 @@ void Compiler::CompileContactsBelts(const file::ModelFile& f) {
                                  "assumed: regularisation well below sliding speeds of interest");
     m_->contacts.push_back(std::move(ct));
   }
+}
+
+void Compiler::CompileBelts(const file::ModelFile& f) {
   for (size_t i = 0; i < f.belts.size(); ++i) {
     const auto& b = f.belts[i];
     const std::string key = fmt::format("belts[{}]", i);
@@ -294,6 +297,9 @@ void Compiler::CompileContactsBelts(const file::ModelFile& f) {
     }
     m_->belts.push_back(std::move(belt));
   }
+}
+
+void Compiler::CompileLoads(const file::ModelFile& f) {
   for (size_t i = 0; i < f.loads.size(); ++i) {
     const auto& l = f.loads[i];
     const std::string key = fmt::format("loads[{}]", i);
@@ -493,8 +499,63 @@ bool Compiler::SumTerms(const file::OutputFile& o, const std::string& key, Outpu
   return true;
 }
 
-void Compiler::CompileOutputs(const file::ModelFile& f) {
+namespace {
+
+// The dimension of a recorded output (`rotational`: its dof or element is a rotation).
+Dimension DimensionOf(const Model& m, const Output& out, bool rot) {
   using D = Dimension;
+  switch (out.kind) {
+    case OutputKind::kJointPosition:
+      return rot ? D::Angle() : D::Length();
+    case OutputKind::kJointVelocity:
+      return rot ? D::AngularVelocity() : D::Velocity();
+    case OutputKind::kJointReaction:
+      return rot ? D::Moment() : D::Force();
+    case OutputKind::kPointX:
+    case OutputKind::kPointY:
+      return D::Length();
+    case OutputKind::kPointVx:
+    case OutputKind::kPointVy:
+      return D::Velocity();
+    case OutputKind::kPointAx:
+    case OutputKind::kPointAy:
+      return D::Acceleration();
+    case OutputKind::kBodyAngle:
+      return D::Angle();
+    case OutputKind::kBodyAngularVelocity:
+      return D::AngularVelocity();
+    case OutputKind::kBodyAngularAcceleration:
+      return D::AngularAcceleration();
+    case OutputKind::kElementForce:
+      return rot ? D::Moment() : D::Force();
+    case OutputKind::kElementDeflection:
+      return rot ? D::Angle() : D::Length();
+    case OutputKind::kMuscleForce:
+    case OutputKind::kContactForce:
+    case OutputKind::kBeltForce:
+      return D::Force();
+    case OutputKind::kMuscleActivation:
+      return D::None();
+    case OutputKind::kMuscleLength:
+    case OutputKind::kContactPenetration:
+    case OutputKind::kBeltPayout:
+      return D::Length();
+    case OutputKind::kControllerOutput: {
+      const auto& c = m.controllers[static_cast<size_t>(out.index)];
+      return c.recruit == RecruitKind::kJointTorque ? D::Moment() : D::None();
+    }
+    case OutputKind::kKineticEnergy:
+    case OutputKind::kEnergyError:
+      return D::Energy();
+    case OutputKind::kSum:  // the terms' dimension, set by SumTerms
+      break;
+  }
+  return D::None();
+}
+
+}  // namespace
+
+void Compiler::CompileOutputs(const file::ModelFile& f) {
   struct KindInfo {
     const char* name;
     OutputKind kind;
@@ -642,68 +703,7 @@ void Compiler::CompileOutputs(const file::ModelFile& f) {
       if (!SumTerms(o, key, &out)) continue;
     }
     if (out.index < 0) continue;
-    switch (out.kind) {
-      case OutputKind::kJointPosition:
-        out.dimension = rot ? D::Angle() : D::Length();
-        break;
-      case OutputKind::kJointVelocity:
-        out.dimension = rot ? D::AngularVelocity() : D::Velocity();
-        break;
-      case OutputKind::kJointReaction:
-        out.dimension = rot ? D::Moment() : D::Force();
-        break;
-      case OutputKind::kPointX:
-      case OutputKind::kPointY:
-        out.dimension = D::Length();
-        break;
-      case OutputKind::kPointVx:
-      case OutputKind::kPointVy:
-        out.dimension = D::Velocity();
-        break;
-      case OutputKind::kPointAx:
-      case OutputKind::kPointAy:
-        out.dimension = D::Acceleration();
-        break;
-      case OutputKind::kBodyAngle:
-        out.dimension = D::Angle();
-        break;
-      case OutputKind::kBodyAngularVelocity:
-        out.dimension = D::AngularVelocity();
-        break;
-      case OutputKind::kBodyAngularAcceleration:
-        out.dimension = D::AngularAcceleration();
-        break;
-      case OutputKind::kElementForce:
-        out.dimension = rot ? D::Moment() : D::Force();
-        break;
-      case OutputKind::kElementDeflection:
-        out.dimension = rot ? D::Angle() : D::Length();
-        break;
-      case OutputKind::kMuscleForce:
-      case OutputKind::kContactForce:
-      case OutputKind::kBeltForce:
-        out.dimension = D::Force();
-        break;
-      case OutputKind::kMuscleActivation:
-        out.dimension = D::None();
-        break;
-      case OutputKind::kMuscleLength:
-      case OutputKind::kContactPenetration:
-      case OutputKind::kBeltPayout:
-        out.dimension = D::Length();
-        break;
-      case OutputKind::kControllerOutput: {
-        const auto& c = m_->controllers[static_cast<size_t>(out.index)];
-        out.dimension = c.recruit == RecruitKind::kJointTorque ? D::Moment() : D::None();
-        break;
-      }
-      case OutputKind::kKineticEnergy:
-      case OutputKind::kEnergyError:
-        out.dimension = D::Energy();
-        break;
-      case OutputKind::kSum:
-        break;  // the terms' dimension, set by SumTerms
-    }
+    if (out.kind != OutputKind::kSum) out.dimension = DimensionOf(*m_, out, rot);
     m_->outputs.push_back(std::move(out));
   }
 }

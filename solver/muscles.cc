@@ -143,8 +143,7 @@ void CalcMuscles(const Model& m, const P<T>& p, double t, const T* x, T* xdot, W
   template T ThelenCurves::ActivationRate<T>(const T&, const T&, const T&, const T&);          \
   template void internal::CalcMuscles<T>(                                                      \
       const Model&, const internal::P<T>&, double, const T*, T*, Workspace<T>*);
-BIOFID_INSTANTIATE(double)
-BIOFID_INSTANTIATE(Jet)
+BIOFID_INSTANTIATE_ON_SCALARS(BIOFID_INSTANTIATE)
 #undef BIOFID_INSTANTIATE
 
 }  // namespace biofid::solver

@@ -5,9 +5,12 @@
 // kJetSize derivative slots, the stride of ceres::DynamicAutoDiffCostFunction, which evaluates
 // problems with more parameters in chunks of that size.
 //
-// Templates are declared here and defined in exactly one .cc, Drake-style:
-//   BIOFID_DECLARE_CLASS_ON_SCALARS(::biofid::solver::LumpedThorax)  // in the header
-//   BIOFID_DEFINE_CLASS_ON_SCALARS(::biofid::solver::LumpedThorax)   // in the .cc
+// Templates are declared in a header and instantiated explicitly in exactly one .cc for both
+// scalars — `template X<double>(...); template X<Jet>(...);` for one template, or, for a file
+// instantiating several, a local macro of one scalar handed to BIOFID_INSTANTIATE_ON_SCALARS:
+//   #define INSTANTIATE(T) template void CalcLoads<T>(const Model&, ...);
+//   BIOFID_INSTANTIATE_ON_SCALARS(INSTANTIATE)
+//   #undef INSTANTIATE
 // This header does not include Ceres; only the .cc files that instantiate do.
 #pragma once
 
@@ -23,10 +26,7 @@ using Jet = ceres::Jet<double, kJetSize>;
 
 }  // namespace biofid::solver
 
-#define BIOFID_DECLARE_CLASS_ON_SCALARS(Template) \
-  extern template class Template<double>;         \
-  extern template class Template<::biofid::solver::Jet>;
-
-#define BIOFID_DEFINE_CLASS_ON_SCALARS(Template) \
-  template class Template<double>;               \
-  template class Template<::biofid::solver::Jet>;
+// Expands INSTANTIATE(double) and INSTANTIATE(Jet): the scalars every physics template has.
+#define BIOFID_INSTANTIATE_ON_SCALARS(INSTANTIATE) \
+  INSTANTIATE(double)                              \
+  INSTANTIATE(::biofid::solver::Jet)

@@ -71,6 +71,8 @@ class Run {
   }
   SimulationStatus Integrate(double t_end, Trace<T>* trace, SimulationSummary* summary);
   void Record(double t, Trace<T>* trace, SimulationSummary* summary);
+  // The value of one output now (kSum reads the terms just recorded in `trace`).
+  T OutputValue(const Output& o, const T& energy_error, const Trace<T>& trace) const;
   void SetUpTrace(Trace<T>* trace) const;
 
   const Model& m_;
@@ -168,6 +170,104 @@ void Run<T>::SetUpTrace(Trace<T>* trace) const {
 }
 
 template <class T>
+T Run<T>::OutputValue(const Output& o, const T& energy_error, const Trace<T>& trace) const {
+  const size_t i = static_cast<size_t>(o.index);
+  T value(0.0);
+  switch (o.kind) {
+    case OutputKind::kJointPosition:
+      value = ws_.q[i];
+      break;
+    case OutputKind::kJointVelocity:
+      value = ws_.u[i];
+      break;
+    case OutputKind::kJointReaction:
+      value = ws_.reaction[i];
+      break;
+    case OutputKind::kPointX:
+    case OutputKind::kPointY:
+    case OutputKind::kPointVx:
+    case OutputKind::kPointVy:
+    case OutputKind::kPointAx:
+    case OutputKind::kPointAy: {
+      T pos[2], vel[2], acc[2];
+      CalcPointMotion(m_, p_, ws_, o.point, pos, vel, acc);
+      if (o.relative_to_base) {  // in the sled's frame (it translates only)
+        pos[0] -= ws_.base_x, pos[1] -= ws_.base_y;
+        vel[0] -= ws_.base_vx, vel[1] -= ws_.base_vy;
+        acc[0] -= ws_.base_ax, acc[1] -= ws_.base_ay;
+      }
+      value = o.kind == OutputKind::kPointX    ? pos[0]
+              : o.kind == OutputKind::kPointY  ? pos[1]
+              : o.kind == OutputKind::kPointVx ? vel[0]
+              : o.kind == OutputKind::kPointVy ? vel[1]
+              : o.kind == OutputKind::kPointAx ? acc[0]
+                                               : acc[1];
+      break;
+    }
+    case OutputKind::kBodyAngle:
+      value = ws_.th[i];
+      break;
+    case OutputKind::kBodyAngularVelocity:
+      value = ws_.w[i];
+      break;
+    case OutputKind::kBodyAngularAcceleration:
+      value = ws_.al[i];  // the parents' part; then every rotation on the chain
+      for (const int k : m_.bodies[i].chain_dofs) {
+        if (m_.dofs[static_cast<size_t>(k)].kind == DofKind::kRotation)
+          value += ws_.udot[static_cast<size_t>(k)];
+      }
+      break;
+    case OutputKind::kElementForce:
+      value = ws_.element_force[i];
+      break;
+    case OutputKind::kElementDeflection:
+      value = ws_.element_deflection[i];
+      break;
+    case OutputKind::kMuscleForce:
+      value = ws_.muscle_force[i];
+      break;
+    case OutputKind::kMuscleActivation:
+      value = s_.x[static_cast<size_t>(m_.muscles[i].activation_state)];
+      break;
+    case OutputKind::kMuscleLength:
+      value = ws_.muscle_length[i];
+      break;
+    case OutputKind::kContactForce:
+      value = ws_.contact_force[i];
+      break;
+    case OutputKind::kContactPenetration:
+      value = ws_.contact_penetration[i];
+      break;
+    case OutputKind::kBeltForce:
+      value = ws_.belt_force[i];
+      break;
+    case OutputKind::kBeltPayout: {
+      const int st = m_.belts[i].payout_state;
+      value = st >= 0 ? s_.x[static_cast<size_t>(st)] : T(0.0);
+      break;
+    }
+    case OutputKind::kControllerOutput:
+      value = ws_.controller_output[i];
+      break;
+    case OutputKind::kKineticEnergy: {
+      const size_t nq = static_cast<size_t>(m_.nq());
+      for (size_t a = 0; a < nq; ++a) {
+        for (size_t b = 0; b < nq; ++b)
+          value += 0.5 * ws_.u[a] * ws_.mass_matrix[a * nq + b] * ws_.u[b];
+      }
+      break;
+    }
+    case OutputKind::kEnergyError:
+      value = energy_error;
+      break;
+    case OutputKind::kSum:
+      for (int term : o.terms) value += trace.channels[static_cast<size_t>(term)].value.back();
+      break;
+  }
+  return value;
+}
+
+template <class T>
 void Run<T>::Record(double t, Trace<T>* trace, SimulationSummary* summary) {
   const T energy_error =
       CalcMechanicalEnergy(m_, p_, ws_) - energy0_ - s_.x[static_cast<size_t>(m_.work_state())];
@@ -183,99 +283,7 @@ void Run<T>::Record(double t, Trace<T>* trace, SimulationSummary* summary) {
     return;
   }
   for (const Output& o : m_.outputs) {
-    const size_t i = static_cast<size_t>(o.index);
-    T value(0.0);
-    switch (o.kind) {
-      case OutputKind::kJointPosition:
-        value = ws_.q[i];
-        break;
-      case OutputKind::kJointVelocity:
-        value = ws_.u[i];
-        break;
-      case OutputKind::kJointReaction:
-        value = ws_.reaction[i];
-        break;
-      case OutputKind::kPointX:
-      case OutputKind::kPointY:
-      case OutputKind::kPointVx:
-      case OutputKind::kPointVy:
-      case OutputKind::kPointAx:
-      case OutputKind::kPointAy: {
-        T pos[2], vel[2], acc[2];
-        CalcPointMotion(m_, p_, ws_, o.point, pos, vel, acc);
-        if (o.relative_to_base) {  // in the sled's frame (it translates only)
-          pos[0] -= ws_.base_x, pos[1] -= ws_.base_y;
-          vel[0] -= ws_.base_vx, vel[1] -= ws_.base_vy;
-          acc[0] -= ws_.base_ax, acc[1] -= ws_.base_ay;
-        }
-        value = o.kind == OutputKind::kPointX    ? pos[0]
-                : o.kind == OutputKind::kPointY  ? pos[1]
-                : o.kind == OutputKind::kPointVx ? vel[0]
-                : o.kind == OutputKind::kPointVy ? vel[1]
-                : o.kind == OutputKind::kPointAx ? acc[0]
-                                                 : acc[1];
-        break;
-      }
-      case OutputKind::kBodyAngle:
-        value = ws_.th[i];
-        break;
-      case OutputKind::kBodyAngularVelocity:
-        value = ws_.w[i];
-        break;
-      case OutputKind::kBodyAngularAcceleration:
-        value = ws_.al[i];  // the parents' part; then every rotation on the chain
-        for (const int k : m_.bodies[i].chain_dofs) {
-          if (m_.dofs[static_cast<size_t>(k)].kind == DofKind::kRotation)
-            value += ws_.udot[static_cast<size_t>(k)];
-        }
-        break;
-      case OutputKind::kElementForce:
-        value = ws_.element_force[i];
-        break;
-      case OutputKind::kElementDeflection:
-        value = ws_.element_deflection[i];
-        break;
-      case OutputKind::kMuscleForce:
-        value = ws_.muscle_force[i];
-        break;
-      case OutputKind::kMuscleActivation:
-        value = s_.x[static_cast<size_t>(m_.muscles[i].activation_state)];
-        break;
-      case OutputKind::kMuscleLength:
-        value = ws_.muscle_length[i];
-        break;
-      case OutputKind::kContactForce:
-        value = ws_.contact_force[i];
-        break;
-      case OutputKind::kContactPenetration:
-        value = ws_.contact_penetration[i];
-        break;
-      case OutputKind::kBeltForce:
-        value = ws_.belt_force[i];
-        break;
-      case OutputKind::kBeltPayout: {
-        const int st = m_.belts[i].payout_state;
-        value = st >= 0 ? s_.x[static_cast<size_t>(st)] : T(0.0);
-        break;
-      }
-      case OutputKind::kControllerOutput:
-        value = ws_.controller_output[i];
-        break;
-      case OutputKind::kKineticEnergy: {
-        const size_t nq = static_cast<size_t>(m_.nq());
-        for (size_t a = 0; a < nq; ++a) {
-          for (size_t b = 0; b < nq; ++b)
-            value += 0.5 * ws_.u[a] * ws_.mass_matrix[a * nq + b] * ws_.u[b];
-        }
-        break;
-      }
-      case OutputKind::kEnergyError:
-        value = energy_error;
-        break;
-      case OutputKind::kSum:
-        for (int term : o.terms) value += trace->channels[static_cast<size_t>(term)].value.back();
-        break;
-    }
+    T value = OutputValue(o, energy_error, *trace);
     if (o.from_start) {
       if (trace->time.size() == 1) at_start_[c] = value;  // the first sample is t = 0
       value -= at_start_[c];
