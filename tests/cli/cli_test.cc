@@ -169,7 +169,7 @@ TEST_CASE("truncated results and other schema versions are refused") {
   CHECK_THAT(truncated.output, Contains("truncated or malformed"));
 
   std::string other = text;
-  other.replace(other.find("\"schema_version\": 1"), 19, "\"schema_version\": 99");
+  other.replace(other.find("\"schema_version\": 2"), 19, "\"schema_version\": 99");
   WriteFileAtomically(dir / "other.json", other);
   const CommandRun version = RunBiofid("report --results '" + (dir / "other.json").string() +
                                        "' --out '" + (dir / "r").string() + "'");

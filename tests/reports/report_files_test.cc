@@ -36,11 +36,10 @@ TEST_CASE("the Markdown report has the overview, every test and links to plot fi
   const std::string md = ReadFile(files.markdown);
   CHECK_THAT(md, Contains("## Overview"));
   CHECK_THAT(md, Contains("**Overall biofidelity score: 0.690 (fair)** over 4 rated of 6 tests."));
-  CHECK_THAT(
-      md,
-      Contains(
-          "| body region | subjects | excellent | good | fair | poor | not rated | errored |"));
-  CHECK_THAT(md, Contains("| neck | volunteer | 1 | 0 | 0 | 0 | 0 | 0 | 1 | 0 | 0.970 |"));
+  CHECK_THAT(md,
+             Contains("| body region | subjects | excellent | good | fair | poor | not rated | "
+                      "errored | not run |"));
+  CHECK_THAT(md, Contains("| neck | volunteer | 1 | 0 | 0 | 0 | 0 | 0 | 0 | 1 | 0 | 0.970 |"));
   CHECK_THAT(
       md,
       Contains("- `sample_errored_000`: simulation failed at t = 42 ms in element `knee_shear`"));
