@@ -62,14 +62,28 @@ std::optional<GitLocation> LocateInGit(const fs::path& file) {
   std::error_code ec;
   const fs::path absolute = fs::weakly_canonical(fs::absolute(file), ec);
   for (fs::path dir = absolute.parent_path(); !dir.empty(); dir = dir.parent_path()) {
-    const fs::path git = dir / ".git";
+    fs::path git = dir / ".git";
+    fs::path common = git;  // refs and config; another folder for a worktree
+    if (fs::is_regular_file(git, ec)) {
+      // a worktree or submodule: ".git" is a file "gitdir: <folder>", whose commondir names
+      // the repository's own folder
+      const std::string line = Trim(ReadText(git));
+      if (line.rfind("gitdir: ", 0) != 0) return std::nullopt;
+      git = fs::path(line.substr(8));
+      if (git.is_relative()) git = dir / git;
+      common = git;
+      const std::string commondir = Trim(ReadText(git / "commondir"));
+      if (!commondir.empty()) {
+        common = fs::path(commondir).is_relative() ? git / commondir : fs::path(commondir);
+      }
+    }
     if (fs::is_directory(git, ec)) {
       GitLocation at;
       at.path = absolute.lexically_relative(dir).generic_string();
       const std::string head = Trim(ReadText(git / "HEAD"));
-      at.commit = head.rfind("ref: ", 0) == 0 ? Resolve(git, head.substr(5)) : head;
+      at.commit = head.rfind("ref: ", 0) == 0 ? Resolve(common, head.substr(5)) : head;
       if (!IsSha(at.commit)) at.commit.clear();
-      at.repository = Repository(git);
+      at.repository = Repository(common);
       return at;
     }
     if (dir == dir.root_path()) break;

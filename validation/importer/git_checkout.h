@@ -1,7 +1,8 @@
 // Where a file sits in a git checkout, for the provenance of imported data: the repository
 // (owner/name of its `origin` remote on GitHub or GitLab), the commit checked out and the
 // file's path in the repository. Read from the .git folder's files (HEAD, refs, packed-refs,
-// config), without running git.
+// config), without running git; a worktree's or submodule's ".git" file is followed to its
+// folder (and its commondir).
 //
 //   std::optional<GitLocation> at = LocateInGit("checkout/validation/Guillemot-1998-Pelvis/x.csv");
 //   if (at) provenance.source = {.repository = at->repository, .commit = at->commit, ...};

@@ -263,7 +263,14 @@ std::string CatalogEntry(const ImportSource& src,
     Corridors(d, src.experiments[*c.experiment], data_file);
     y << YAML::EndSeq;
   } else {
-    d.Draft("corridors", "no experiment file of this load case's name was found: the corridors");
+    std::string files;
+    for (const auto& e : src.experiments) {
+      files += (files.empty() ? "" : ", ") + e.path.filename().string();
+    }
+    d.Draft("corridors",
+            fmt::format("the corridors: no experiment file has the load case's name; the "
+                        "folder's are {} (imported under corridors/data/)",
+                        files.empty() ? "none" : files));
   }
   d.Draft("ratings",
           "the rating methods and the corridors they rate against, e.g. "

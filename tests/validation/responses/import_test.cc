@@ -256,6 +256,33 @@ TEST_CASE("an imported draft, filled in, lints and rates each model's outputs") 
   }
 }
 
+TEST_CASE("the provenance names the commit of a worktree checkout with packed refs") {
+  const TestDir dir("import_worktree");
+  // the repository's own folder: its config and packed refs; the worktree's HEAD and commondir
+  dir.Write("repo/.git/config",
+            "[remote \"origin\"]\n\turl = git@gitlab.com:team/hbm-validation\n");
+  dir.Write("repo/.git/packed-refs",
+            "# pack-refs with: peeled fully-peeled sorted\n" + std::string(kCommit) +
+                " refs/heads/work\n");
+  dir.Write("repo/.git/worktrees/wt/HEAD", "ref: refs/heads/work\n");
+  dir.Write("repo/.git/worktrees/wt/commondir", "../..\n");
+  dir.Write("wt/.git", "gitdir: " + (dir / "repo/.git/worktrees/wt").string() + "\n");
+  dir.Write("wt/Doe-1999-Pelvis/data/experiment_data/dynamic.csv", ExperimentCsv());
+  const fs::path out = dir / "imported";
+  const CommandRun import =
+      RunBiofid("import " + Quoted(dir / "wt" / "Doe-1999-Pelvis") + " --out " + Quoted(out));
+  INFO(import.output);
+  REQUIRE(import.exit_code == 0);
+  const YAML::Node prov =
+      YAML::LoadFile((out / "corridors/data/doe_1999_pelvis/dynamic.csv.provenance.yaml").string());
+  CHECK(prov["source"]["repository"].as<std::string>() == "team/hbm-validation");
+  CHECK(prov["source"]["commit"].as<std::string>() == kCommit);
+  CHECK(prov["source"]["path"].as<std::string>() ==
+        "Doe-1999-Pelvis/data/experiment_data/dynamic.csv");
+  // no model outputs: one draft entry rating against the experiment file, no response set
+  CHECK_THAT(import.output, Contains("1 draft test(s), 1 data file(s), 0 response set(s)"));
+}
+
 TEST_CASE("import refuses a folder that is not in the layout, writing nothing") {
   const TestDir dir("import_bad");
   dir.Write("study/readme.txt", "nothing here\n");
