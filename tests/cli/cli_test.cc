@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include "core/atomic_file.h"
@@ -169,7 +170,10 @@ TEST_CASE("truncated results and other schema versions are refused") {
   CHECK_THAT(truncated.output, Contains("truncated or malformed"));
 
   std::string other = text;
-  other.replace(other.find("\"schema_version\": 1"), 19, "\"schema_version\": 99");
+  const std::string version_key =
+      fmt::format("\"schema_version\": {}", reports::kResultsSchemaVersion);
+  REQUIRE(other.find(version_key) != std::string::npos);
+  other.replace(other.find(version_key), version_key.size(), "\"schema_version\": 99");
   WriteFileAtomically(dir / "other.json", other);
   const CommandRun version = RunBiofid("report --results '" + (dir / "other.json").string() +
                                        "' --out '" + (dir / "r").string() + "'");

@@ -284,7 +284,7 @@ TEST_CASE("corrupt, foreign and other-version files are refused with the reason"
     { RawConnection(path).Exec("UPDATE meta SET value = '99' WHERE key = 'schema_version'"); }
     const std::string message = InputErrorOf([&] { History(path, History::kRead); });
     CHECK_THAT(message, Contains("meta.schema_version = \"99\""));
-    CHECK_THAT(message, Contains("reads history schema version 1"));
+    CHECK_THAT(message, Contains("reads history schema versions 1 and 2"));
   }
   SECTION("reading a history that does not exist creates nothing") {
     const fs::path path = FreshFile("missing.sqlite");

@@ -164,7 +164,7 @@ TEST_CASE("the gate needs a finished run in the history other than this one") {
   const CommandRun gate =
       RunBiofid("gate --results " + Q(dir / "a" / "results.json") + " --history " + Q(db));
   CHECK(gate.exit_code == 2);
-  CHECK_THAT(gate.output, Contains("holds no finished run to compare with"));
+  CHECK_THAT(gate.output, Contains("holds no finished run of the model 'biofid' to compare with"));
   CHECK(RunBiofid("gate --results " + Q(dir / "a" / "results.json") + " --history " + Q(db) +
                   " --baseline-run 1")
             .exit_code == 0);

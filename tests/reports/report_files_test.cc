@@ -40,7 +40,7 @@ TEST_CASE("the Markdown report has the overview, every test and links to plot fi
       md,
       Contains(
           "| body region | subjects | excellent | good | fair | poor | not rated | errored |"));
-  CHECK_THAT(md, Contains("| neck | volunteer | 1 | 0 | 0 | 0 | 0 | 0 | 1 | 0 | 0.970 |"));
+  CHECK_THAT(md, Contains("| neck | volunteer | 1 | 0 | 0 | 0 | 0 | 0 | 0 | 1 | 0 | 0.970 |"));
   CHECK_THAT(
       md,
       Contains("- `sample_errored_000`: simulation failed at t = 42 ms in element `knee_shear`"));
