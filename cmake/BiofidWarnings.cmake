@@ -5,7 +5,7 @@ target_compile_options(biofid_options INTERFACE
   # designated initializers with in-class defaults are the idiom for option structs
   -Wno-missing-field-initializers
   # GCC 12 false positive on std::string operator+ at -O2 (GCC bug 105329)
-  -Wno-restrict)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(BIOFID_WERROR)
   target_compile_options(biofid_options INTERFACE -Werror)
 endif()
@@ -13,6 +13,10 @@ if(BIOFID_SANITIZE)
   target_compile_options(biofid_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(biofid_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(BIOFID_FUZZ)
+  # coverage for libFuzzer in every library; the fuzz targets link libFuzzer (fuzz/)
+  target_compile_options(biofid_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # biofid_library(<name> SOURCES ... DEPENDS ...): one static library per folder, installed with
