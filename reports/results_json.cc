@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/check.h"
+
 namespace biofid::reports {
 namespace {
 
@@ -13,9 +15,9 @@ using nlohmann::json;
 using validation::CaseResult;
 
 // JSON has no NaN: a non-finite number would be written as null and read back as 0, a silently
-// wrong number. Results never hold one (ratings guarantee finite scores); this is the check.
+// wrong number. Results never hold one (ratings guarantee finite scores): one is a bug.
 double Finite(double v, const char* what) {
-  if (!std::isfinite(v)) throw std::logic_error(fmt::format("non-finite {} in results", what));
+  BIOFID_CHECK(std::isfinite(v)) << "non-finite " << what << " in results";
   return v;
 }
 

@@ -2,47 +2,19 @@
 // that holds evaluates nothing else.
 #include "core/check.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <csignal>
 #include <cstdio>
 #include <string>
 
 #include <catch2/catch.hpp>
 
+#include "tests/run_in_child.h"
+
 namespace biofid {
 namespace {
 
-struct ChildOutcome {
-  int signal = 0;  // the signal that ended the child, 0 if it exited
-  std::string stderr_text;
-};
-
-// Runs `body` in a forked child and returns how it ended and what it wrote to stderr.
-template <class F>
-ChildOutcome RunInChild(F body) {
-  int pipe_fds[2];
-  REQUIRE(pipe(pipe_fds) == 0);
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    close(pipe_fds[0]);
-    dup2(pipe_fds[1], STDERR_FILENO);
-    body();
-    _exit(0);
-  }
-  close(pipe_fds[1]);
-  ChildOutcome out;
-  char buffer[512];
-  for (ssize_t n; (n = read(pipe_fds[0], buffer, sizeof buffer)) > 0;)
-    out.stderr_text.append(buffer, n);
-  close(pipe_fds[0]);
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  if (WIFSIGNALED(status)) out.signal = WTERMSIG(status);
-  return out;
-}
+using testing::ChildOutcome;
+using testing::RunInChild;
 
 TEST_CASE("a failed check aborts with the place, the condition and the message") {
   const ChildOutcome out = RunInChild([] {

@@ -1,6 +1,7 @@
 // results.json: the fields the report added to schema version 1 survive a round trip, files
 // written before them still read, and a file that is wrong anywhere is bad input naming where,
 // never a crash or a silently wrong run.
+#include <csignal>
 #include <functional>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "core/diagnostics.h"
 #include "reports/results_json.h"
 #include "tests/reports/sample_run.h"
+#include "tests/run_in_child.h"
 
 namespace biofid::reports {
 namespace {
@@ -73,10 +75,12 @@ TEST_CASE("a version-1 file without the added fields still reads") {
   CHECK(back.tests[2].sweeps.empty());
 }
 
-TEST_CASE("a non-finite injury value is refused when writing, not written as null") {
+TEST_CASE("a non-finite injury value aborts the writer (a bug), never written as null") {
   RunResult run = testing::MakeSampleRun();
   run.tests[0].injury_criteria[0].value = std::nan("");
-  CHECK_THROWS_WITH(ResultsToJson(run), Catch::Contains("non-finite injury criterion"));
+  const auto out = ::biofid::testing::RunInChild([&] { ResultsToJson(run); });
+  CHECK(out.signal == SIGABRT);
+  CHECK_THAT(out.stderr_text, Catch::Contains("non-finite injury criterion"));
 }
 
 using Catch::Matchers::Contains;
