@@ -14,10 +14,7 @@ void DeclareParameters(const std::map<std::string, ParameterDecl>& declarations,
                        ParameterTable* table,
                        Diagnostics* diag) {
   const YamlLocator at(root, file);
-  // not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda
-  for (const auto& declaration : declarations) {
-    const std::string& path = declaration.first;
-    const auto& d = declaration.second;
+  for (const auto& [path, d] : declarations) {
     const std::string key = "parameters." + path;
     auto report = [&](const char* field, std::string value, std::string rule) {
       diag->Add(at.At({"parameters", path, field}, key + "." + field, value, rule));
