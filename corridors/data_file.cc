@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <regex>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -31,6 +32,16 @@ void CurveSpec::Serialize(A* a) {
   a->Visit("of", &of, {.doc = "a curve of the layout this one is derived from", .optional = true});
   a->Visit("x", &x, {.doc = "header of the x column (in name_row)", .optional = true});
   a->Visit("y", &y, {.doc = "header of the y column (in name_row)", .optional = true});
+  a->Visit("x_index",
+           &x_index,
+           {.doc = "1-based file column of x, instead of `x:` (for headers that repeat)",
+            .optional = true,
+            .ge = 1});
+  a->Visit("y_index",
+           &y_index,
+           {.doc = "1-based file column of y, instead of `y:` (for headers that repeat)",
+            .optional = true,
+            .ge = 1});
   a->Visit(
       "x_unit",
       &x_unit,
@@ -51,6 +62,12 @@ void CurveSpec::Serialize(A* a) {
            "upper or lower branch of a closed polygon, split at its leftmost and rightmost points",
        .optional = true,
        .one_of = {"upper", "lower"}});
+  a->Visit("time_order",
+           &time_order,
+           {.doc = "sorted: a digitised time history read ordered by time (points of equal time "
+                   "merged to their mean); as_stored (default): time must increase",
+            .optional = true,
+            .one_of = {"as_stored", "sorted"}});
 }
 
 template <class A>
@@ -162,6 +179,36 @@ Curve DataFile::ReadCurve(const std::string& name, Dimension x_dim, Dimension y_
   return Convert(column, x_dim, y_dim, x_dim == Dimension::Time());
 }
 
+namespace {
+
+// Orders a digitised time history by time (stable), merging points of equal time to their mean.
+void SortByTime(Curve* c, std::vector<int>* lines) {
+  std::vector<size_t> order(c->x.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(
+      order.begin(), order.end(), [&](size_t a, size_t b) { return c->x[a] < c->x[b]; });
+  std::vector<double> x, y;
+  std::vector<int> l;
+  size_t merged = 1;
+  for (size_t k : order) {
+    const int line = k < lines->size() ? (*lines)[k] : 0;
+    if (!x.empty() && c->x[k] == x.back()) {
+      ++merged;
+      y.back() += (c->y[k] - y.back()) / static_cast<double>(merged);
+      continue;
+    }
+    merged = 1;
+    x.push_back(c->x[k]);
+    y.push_back(c->y[k]);
+    l.push_back(line);
+  }
+  c->x = std::move(x);
+  c->y = std::move(y);
+  *lines = std::move(l);
+}
+
+}  // namespace
+
 Curve DataFile::Convert(const Column& column,
                         Dimension x_dim,
                         Dimension y_dim,
@@ -189,16 +236,18 @@ Curve DataFile::Convert(const Column& column,
     c.x.push_back(xs[i] * fx);
     c.y.push_back(ys[i] * fy);
   }
+  std::vector<int> lines = column.lines;
+  if (time_history && column.sort_time) SortByTime(&c, &lines);
   if (time_history) {
     for (size_t i = 1; i < c.x.size(); ++i) {
       if (!(c.x[i] > c.x[i - 1])) {
         ThrowInputError(
             {.file = path,
-             .line = i < column.lines.size() ? column.lines[i] : 0,
+             .line = i < lines.size() ? lines[i] : 0,
              .column = column.x_column,
              .key = name,
-             .value = fmt::format("{}", xs[i]),
-             .rule = fmt::format("time does not increase (previous value {})", xs[i - 1]),
+             .value = fmt::format("{}", c.x[i] / fx),
+             .rule = fmt::format("time does not increase (previous value {})", c.x[i - 1] / fx),
              .fix = "a time history needs strictly increasing time"});
       }
     }
@@ -415,9 +464,17 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
     for (const auto& c : out.columns_) {
       if (c.name == s.name) fail(".name", s.name, "a curve of this name exists already");
     }
-    const bool by_columns = !s.x.empty() || !s.y.empty();
+    const bool by_index = s.x_index > 0 || s.y_index > 0;
+    const bool by_columns = !s.x.empty() || !s.y.empty() || by_index;
     if (by_columns == !s.of.empty()) {
-      fail("", s.name, "give either `of:` (a layout curve) or both `x:` and `y:` (column headers)");
+      fail("",
+           s.name,
+           "give either `of:` (a layout curve) or both `x:` and `y:` (column headers, or "
+           "`x_index:` and `y_index:`)");
+      continue;
+    }
+    if (by_index && (!s.x.empty() || !s.y.empty())) {
+      fail("", s.name, "give the columns by header (`x:`, `y:`) or by index, not both");
       continue;
     }
     Column c;
@@ -440,13 +497,31 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
       if (s.block != 0)
         fail(".block", std::to_string(s.block), "applies to curves read from columns (`x:`, `y:`)");
     } else {
-      if (s.x.empty() || s.y.empty()) {
-        fail(s.x.empty() ? ".x" : ".y", "", "is required with the other column");
-        continue;
+      int xc = -1, yc = -1;
+      if (by_index) {
+        if (s.x_index == 0 || s.y_index == 0) {
+          fail(s.x_index == 0 ? ".x_index" : ".y_index", "", "is required with the other column");
+          continue;
+        }
+        for (const auto& [index, what, column] :
+             {std::tuple{s.x_index, ".x_index", &xc}, std::tuple{s.y_index, ".y_index", &yc}}) {
+          if (static_cast<size_t>(index) > n) {
+            fail(what, std::to_string(index), fmt::format("the file has {} columns", n));
+          } else {
+            *column = index - 1;
+          }
+        }
+      } else {
+        if (s.x.empty() || s.y.empty()) {
+          fail(s.x.empty() ? ".x" : ".y", "", "is required with the other column");
+          continue;
+        }
+        xc = loader.ColumnNamed(s.x, key + ".x");
+        yc = loader.ColumnNamed(s.y, key + ".y");
       }
-      const int xc = loader.ColumnNamed(s.x, key + ".x");
-      const int yc = loader.ColumnNamed(s.y, key + ".y");
       if (xc < 0 || yc < 0) continue;
+      const std::string xname = by_index ? std::to_string(xc + 1) : "'" + s.x + "'";
+      const std::string yname = by_index ? std::to_string(yc + 1) : "'" + s.y + "'";
       const size_t before = diag.size();
       const auto xb = Blocks(table, static_cast<size_t>(xc), &diag);
       const auto yb = Blocks(table, static_cast<size_t>(yc), &diag);
@@ -468,12 +543,12 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
                   .line = table.rows.empty() ? 0 : table.row_line[row],
                   .key = s.name,
                   .rule = fmt::format(
-                      "columns '{}' and '{}' do not have values on the same rows", s.x, s.y),
+                      "columns {} and {} do not have values on the same rows", xname, yname),
                   .fix = "a point needs both its x and its y"});
         continue;
       }
       if (xb.empty()) {
-        fail("", s.name, fmt::format("columns '{}' and '{}' hold no values", s.x, s.y));
+        fail("", s.name, fmt::format("columns {} and {} hold no values", xname, yname));
         continue;
       }
       if (s.block == 0 && xb.size() > 1) {
@@ -506,6 +581,7 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
       c.y_unit = f.y_unit;
     }
     c.name = s.name;
+    c.sort_time = s.time_order == "sorted";
     if (!s.x_unit.empty()) c.x_unit = s.x_unit;
     if (!s.y_unit.empty()) c.y_unit = s.y_unit;
     if (!s.part.empty()) {

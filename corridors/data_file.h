@@ -47,12 +47,18 @@ struct Digitization {
 // One curve declared in the sidecar (see docs/corridor-data.md).
 struct CurveSpec {
   std::string name;
-  std::string of;      // derive from this curve of the layout ...
-  std::string x, y;    // ... or read these columns (header text in name_row)
+  std::string of;    // derive from this curve of the layout ...
+  std::string x, y;  // ... or read these columns (header text in name_row)
+  int x_index = 0;   // ... or these (1-based file columns), for files whose headers repeat
+  int y_index = 0;
   std::string x_unit;  // units of this curve's stored values; default the format's
   std::string y_unit;
   int block = 0;     // 1-based run of non-empty rows of the x and y columns; 0: there is one
   std::string part;  // "upper" or "lower" branch of a closed polygon; empty: the whole curve
+  // "sorted": a digitised time history whose points step back in time at places (digitisation
+  // jitter) is read ordered by time, points of equal time merged to their mean value; the file
+  // stays as published. Default "as_stored": time must increase.
+  std::string time_order = "as_stored";
   template <class A>
   void Serialize(A* a);
 };
@@ -123,6 +129,7 @@ class DataFile {
     std::vector<int> lines;          // file line of each x value, for messages
     int x_column = 0, y_column = 0;  // 1-based file columns, for messages
     std::string x_unit, y_unit;
+    bool sort_time = false;  // CurveSpec::time_order == "sorted"
   };
   const Column& Find(const std::string& name) const;
   Curve Convert(const Column& column, Dimension x, Dimension y, bool time_history) const;

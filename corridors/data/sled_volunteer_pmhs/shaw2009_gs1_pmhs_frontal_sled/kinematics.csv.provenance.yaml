@@ -1,5 +1,6 @@
-# Provenance of kinematics.csv (verbatim copy; see ../README.md, section 6b). The other 80 files
-# of the SAFER folder are not copied.
+# Provenance of kinematics.csv (verbatim copy; see ../README.md, section 6b). Of the SAFER
+# folder's other 80 files, those the sled tests rate against are copied beside it, each with
+# its own sidecar.
 original: >
   Shaw G., Parent D., Purtsezov S., Lessley D., Crandall J., Kent R., Guillemot H., Ridella
   S.A., Takhounts E., Martin P. (2009) Impact response of restrained PMHS in frontal sled tests:
