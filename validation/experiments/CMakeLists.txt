@@ -3,11 +3,16 @@
 biofid_library(biofid_experiments
   SOURCES
     bending.cc
+    frontal_sled.cc
     hub_impact.cc
     indentation.cc
     knee_impact.cc
+    lateral_sled.cc
     part_model.cc
     setup.cc
     setup_kinds.cc
+    sled_common.cc
+    t1_motion.cc
     table_top.cc
-  DEPENDS biofid_solver biofid_core)
+    time_history.cc
+  DEPENDS biofid_corridors biofid_solver biofid_core)

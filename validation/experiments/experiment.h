@@ -14,6 +14,7 @@
 //   solver::SimulationStatus s = e->Simulate(params, &trace);
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,9 @@ struct ExperimentContext {
   std::string part;   // a part of `body` (checked by the loader)
   std::string state;  // "passive" (PMHS) or "active" (volunteers)
   std::string file;   // the test case's file
+  // what the setup's data paths (time histories under corridors/data) are relative to: the
+  // catalog's data root (core/source_tree.h)
+  std::filesystem::path data_root;
 };
 
 class Setup;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
+#include "solver/model_inputs.h"
 #include "solver/scalar.h"
 #include "solver/scalar_math.h"  // ceres/jet.h: the Jet overloads are defined here
 #include "solver/simulate.h"
@@ -42,6 +43,13 @@ class PartExperiment : public Experiment {
   solver::SimulationStatus SimulatePart(const solver::Parameters<T>& body,
                                         solver::Trace<T>* trace) const {
     return solver::Simulate(part_->model(), part_->Values(body), options_, trace);
+  }
+  // the same with the test's time histories for the model's inputs
+  template <class T>
+  solver::SimulationStatus SimulatePart(const solver::Parameters<T>& body,
+                                        const solver::InputValues& inputs,
+                                        solver::Trace<T>* trace) const {
+    return solver::Simulate(part_->model(), part_->Values(body), inputs, options_, trace);
   }
 
   std::unique_ptr<PartModel> part_;

@@ -5,10 +5,13 @@
 #include "core/schema_archive.h"
 #include "core/yaml_archive.h"
 #include "validation/experiments/bending.h"
+#include "validation/experiments/frontal_sled.h"
 #include "validation/experiments/hub_impact.h"
 #include "validation/experiments/indentation.h"
 #include "validation/experiments/knee_impact.h"
+#include "validation/experiments/lateral_sled.h"
 #include "validation/experiments/setup.h"
+#include "validation/experiments/t1_motion.h"
 #include "validation/experiments/table_top.h"
 
 namespace biofid::validation {
@@ -58,6 +61,12 @@ const std::vector<SetupKind>& SetupKinds() {
                                             "lateral impact of the leg below a fixed femur"),
       Kind<IndentationSetup, MakeIndentation>(
           "indentation", "indenter pushed into a muscle at constant activation"),
+      Kind<T1MotionSetup, MakeT1Motion>("t1_motion",
+                                        "head and neck driven by a measured T1 motion (NBDL)"),
+      Kind<FrontalSledSetup, MakeFrontalSled>(
+          "frontal_sled", "seated whole body on a decelerated sled, belted, optional braking"),
+      Kind<LateralSledSetup, MakeLateralSled>(
+          "lateral_sled", "seated whole body struck on the near side by a moving segmented wall"),
   };
   return kinds;
 }

@@ -20,20 +20,25 @@ using Locator = YamlLocator;
 
 std::string Index(size_t i) { return YamlIndex(i); }
 
-// Loads the curves a corridor names from its data file.
-std::optional<corridors::Corridor> BuildCorridor(const CorridorSpec& spec,
-                                                 const corridors::DataFile& data,
-                                                 Dimension x_dim,
-                                                 Dimension y_dim) {
+// Loads the curves a corridor names from its data file (a band's boundaries from their own
+// files where the spec names them: `others`, loaded by the caller).
+std::optional<corridors::Corridor> BuildCorridor(
+    const CorridorSpec& spec,
+    const corridors::DataFile& data,
+    const std::map<std::string, corridors::DataFile>& others,
+    Dimension x_dim,
+    Dimension y_dim) {
   corridors::Corridor c{.id = spec.id, .x_dimension = x_dim, .y_dimension = y_dim, .shape = {}};
-  auto curve = [&](const std::optional<std::string>& name) {
-    return data.ReadCurve(*name, x_dim, y_dim);
+  auto curve = [&](const std::optional<std::string>& name,
+                   const std::optional<std::string>& file = std::nullopt) {
+    const corridors::DataFile& from = file ? others.at(*file) : data;
+    return from.ReadCurve(*name, x_dim, y_dim);
   };
   if (spec.kind == "time_band" || spec.kind == "xy_band") {
-    auto lower = curve(spec.lower);
-    auto upper = curve(spec.upper);
+    auto lower = curve(spec.lower, spec.lower_file);
+    auto upper = curve(spec.upper, spec.upper_file);
     std::optional<Curve> mean;
-    if (spec.mean) mean = curve(spec.mean);
+    if (spec.mean) mean = curve(spec.mean, spec.mean_file);
     if (spec.kind == "time_band") {
       c.shape = corridors::TimeBand{std::move(lower), std::move(upper), std::move(mean)};
     } else {
@@ -90,7 +95,7 @@ class TestCaseChecker {
     if (kinds.size() != 1) return;
     // made once: lint, the runner and calibration simulate this experiment
     Diagnostics experiment_diag;
-    t->experiment = MakeExperiment(s, *t->body_model, &experiment_diag);
+    t->experiment = MakeExperiment(s, *t->body_model, options_.data_root, &experiment_diag);
     for (const auto& d : experiment_diag.items()) diag_->Add(at_.Locate(d));
     if (!t->experiment) return;
     CheckChannels(s, t->experiment->channels());
@@ -252,11 +257,23 @@ class TestCaseChecker {
                       path_text);
       return out;
     }
+    const bool separate = c.lower_file || c.upper_file || c.mean_file;
+    if (separate && !band) {
+      diag_->Add(at_.At(
+          where, key, "", "lower_file, upper_file and mean_file belong to a time_band or xy_band"));
+      return out;
+    }
     try {
       const corridors::DataFile data = corridors::LoadDataFile(path);
+      // the boundaries published as files of their own
+      std::map<std::string, corridors::DataFile> others;
+      for (const auto& f : {c.lower_file, c.upper_file, c.mean_file}) {
+        if (f && !others.count(*f))
+          others.emplace(*f, corridors::LoadDataFile(ResolveDataPath(*f, options_.data_root)));
+      }
       out.data_file = path.string();
       out.provenance = data.provenance;
-      out.corridor = BuildCorridor(c, data, *x_dim, *y_dim);
+      out.corridor = BuildCorridor(c, data, others, *x_dim, *y_dim);
       if (c.construct) Construct(*c.construct, &out);
     } catch (const InputError& e) {
       for (const auto& d : e.diagnostics()) diag_->Add(d);

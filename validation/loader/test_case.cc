@@ -4,6 +4,7 @@
 
 #include "core/field.h"
 #include "core/schema_archive.h"
+#include "core/source_tree.h"
 #include "core/yaml_archive.h"
 #include "validation/injury/criteria.h"
 #include "validation/ratings/rating_method.h"
@@ -133,6 +134,18 @@ void CorridorSpec::Serialize(A* a) {
   a->Visit("lower", &lower, {.doc = "curve in the file: lower boundary"});
   a->Visit("upper", &upper, {.doc = "curve in the file: upper boundary"});
   a->Visit("mean", &mean, {.doc = "curve in the file: mean or characteristic average"});
+  a->Visit(
+      "lower_file",
+      &lower_file,
+      {.doc = "bands published as separate files: the file of the lower curve (default: file)"});
+  a->Visit(
+      "upper_file",
+      &upper_file,
+      {.doc = "bands published as separate files: the file of the upper curve (default: file)"});
+  a->Visit(
+      "mean_file",
+      &mean_file,
+      {.doc = "bands published as separate files: the file of the mean curve (default: file)"});
   a->Visit("specimens", &specimens, {.doc = "curves in the file: individual subjects"});
   a->Visit(
       "construct",
@@ -197,10 +210,20 @@ void TestCase::Serialize(A* a) {
 std::unique_ptr<Experiment> MakeExperiment(const TestCase& test,
                                            const solver::BodyModel& body,
                                            Diagnostics* diag) {
-  return MakeExperiment(
-      test.setup,
-      {.body = &body, .part = test.model.part, .state = test.model.state, .file = test.file},
-      diag);
+  return MakeExperiment(test, body, DataDir(), diag);
+}
+
+std::unique_ptr<Experiment> MakeExperiment(const TestCase& test,
+                                           const solver::BodyModel& body,
+                                           const std::filesystem::path& data_root,
+                                           Diagnostics* diag) {
+  return MakeExperiment(test.setup,
+                        {.body = &body,
+                         .part = test.model.part,
+                         .state = test.model.state,
+                         .file = test.file,
+                         .data_root = data_root},
+                        diag);
 }
 
 template void TestCase::Serialize(YamlReadArchive*);

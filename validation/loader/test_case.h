@@ -110,6 +110,11 @@ struct CorridorSpec {
   std::optional<std::string> lower;  // curve names in the file (bands)
   std::optional<std::string> upper;
   std::optional<std::string> mean;
+  // bands whose boundaries are published as separate files (Shaw 2009): where lower, upper or
+  // mean are read, when not from `file`
+  std::optional<std::string> lower_file;
+  std::optional<std::string> upper_file;
+  std::optional<std::string> mean_file;
   std::optional<std::vector<std::string>> specimens;        // curve names (specimen sets)
   std::optional<corridors::ConstructionOptions> construct;  // build a band from the specimens
   std::optional<PeakSpec> peak;
@@ -168,9 +173,14 @@ struct TestCase {
 const std::vector<std::string>& BodyRegions();
 
 // The experiment of a test case on its body model's part (the catalog loader makes it once per
-// test; LoadedTestCase::experiment), or null with diagnostics.
+// test; LoadedTestCase::experiment), or null with diagnostics. The setup's data paths are
+// relative to `data_root` (the catalog's; biofid's data folder by default).
 std::unique_ptr<Experiment> MakeExperiment(const TestCase& test,
                                            const solver::BodyModel& body,
+                                           Diagnostics* diag);
+std::unique_ptr<Experiment> MakeExperiment(const TestCase& test,
+                                           const solver::BodyModel& body,
+                                           const std::filesystem::path& data_root,
                                            Diagnostics* diag);
 
 }  // namespace biofid::validation
