@@ -10,6 +10,7 @@ biofid_test(test_calibration
     calibration_log_test.cc
     corridor_residuals_test.cc
     covariance_test.cc
+    nbdl_neck_test.cc
     problem_test.cc
     processing_conformance_test.cc
     recovery_test.cc

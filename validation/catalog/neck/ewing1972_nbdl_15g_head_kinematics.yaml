@@ -81,8 +81,9 @@ notes: >
   to the sled (as literature 002 Figs. 18-19 compare them) and at the head CG; both readings are
   assumptions. The rating ends at 250 ms: after the flexion the volunteers' mean curves mix
   rebounds of different timing. Active model (volunteers), literature 002's reaction time 25 ms
-  and neck co-contraction 0.5; the neck controller's gains are assumed (am50.yaml), calibration
-  problem calibration/problems/nbdl_neck_controller.yaml fits them to this test.
+  and neck co-contraction 0.5; the neck controller's gains are assumed (am50.yaml); the calibration
+  problem calibration/problems/nbdl_neck_controller.yaml fits the reaction time and the
+  co-contraction to this test.
   The head x corridor is the pointwise mean -+ 1 SD: biofid's ARCGen construction of these seven
   curves returns a boundary whose last point is NaN (two volunteers rebound at 205-210 ms, the
   others at 300 ms), a construction problem left to corridors/construction. The threshold is the
