@@ -11,7 +11,10 @@ if(BIOFID_WERROR)
 endif()
 if(BIOFID_SANITIZE)
   target_compile_options(biofid_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    # GCC 12's flow analysis under ASan instrumentation reports libstdc++'s std::regex and
+    # std::function as maybe uninitialized (false positives; the Release build keeps the warning)
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(biofid_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(BIOFID_FUZZ)
