@@ -1,5 +1,6 @@
 #include "core/csv.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -40,6 +41,48 @@ std::vector<std::string> SplitLine(const std::string& line, char delimiter) {
   return cells;
 }
 
+// "0,5", "-12,25": a number written with a decimal comma.
+bool LooksLikeDecimalComma(const std::string& cell) {
+  size_t i = cell.size() > 0 && (cell[0] == '+' || cell[0] == '-') ? 1 : 0;
+  const size_t digits = i;
+  while (i < cell.size() && std::isdigit(static_cast<unsigned char>(cell[i]))) ++i;
+  if (i == digits || i >= cell.size() || cell[i] != ',') return false;
+  const size_t fraction = ++i;
+  while (i < cell.size() && std::isdigit(static_cast<unsigned char>(cell[i]))) ++i;
+  return i > fraction && i == cell.size();
+}
+
+// A cell of several numbers separated by blanks, '|' or ':' ("0.1 1.5").
+bool LooksLikeSeveralValues(const std::string& cell) {
+  double v = 0;
+  if (ParseCsvNumber(cell, &v) || cell.find_first_of(" \t|:") == std::string::npos) return false;
+  std::string token;
+  size_t numbers = 0;
+  for (size_t i = 0; i <= cell.size(); ++i) {
+    if (i == cell.size() || std::string_view(" \t|:").find(cell[i]) != std::string_view::npos) {
+      if (!token.empty()) {
+        if (!ParseCsvNumber(token, &v)) return false;
+        ++numbers;
+      }
+      token.clear();
+    } else {
+      token += cell[i];
+    }
+  }
+  return numbers >= 2;
+}
+
+bool AllNumbers(const std::vector<std::string>& cells) {
+  bool any = false;
+  for (const std::string& c : cells) {
+    double v = 0;
+    if (c.empty()) continue;
+    if (!ParseCsvNumber(c, &v)) return false;
+    any = true;
+  }
+  return any;
+}
+
 bool IsBlank(const std::string& line) {
   for (char c : line) {
     if (!std::isspace(static_cast<unsigned char>(c))) return false;
@@ -78,6 +121,7 @@ CsvTable ParseCsv(const std::string& text, const std::string& name, const CsvOpt
   std::string line;
   int line_number = 0;
   bool delimiter_known = options.delimiter != 0;
+  int header_rows = options.header_rows;  // kDetectHeader: decided on the first line
   table.delimiter = delimiter_known ? options.delimiter : ',';
   while (std::getline(in, line)) {
     ++line_number;
@@ -94,7 +138,8 @@ CsvTable ParseCsv(const std::string& text, const std::string& name, const CsvOpt
       delimiter_known = true;
     }
     auto cells = SplitLine(line, table.delimiter);
-    if (static_cast<int>(table.header.size()) < options.header_rows) {
+    if (header_rows < 0) header_rows = AllNumbers(cells) ? 0 : 1;
+    if (static_cast<int>(table.header.size()) < header_rows) {
       table.header.push_back(std::move(cells));
       continue;
     }
@@ -102,12 +147,12 @@ CsvTable ParseCsv(const std::string& text, const std::string& name, const CsvOpt
     table.rows.push_back(std::move(cells));
     table.row_line.push_back(line_number);
   }
-  if (static_cast<int>(table.header.size()) < options.header_rows || table.rows.empty()) {
+  if (static_cast<int>(table.header.size()) < header_rows || table.rows.empty()) {
     ThrowInputError({.file = name,
                      .line = line_number,
                      .rule = fmt::format("the file holds no data rows (expected {} header row(s) "
                                          "followed by data)",
-                                         options.header_rows)});
+                                         std::max(header_rows, 0))});
   }
   return table;
 }
@@ -152,10 +197,7 @@ std::vector<double> NumericColumn(const CsvTable& table, size_t column, Diagnost
       continue;
     }
     double v = 0.0;
-    // from_chars takes no '+'; "+1.5" is a number all the same (but "+-1" is not).
-    const size_t skip = text.size() > 1 && text[0] == '+' && text[1] != '-' ? 1 : 0;
-    const auto parsed = std::from_chars(text.data() + skip, text.data() + text.size(), v);
-    if (parsed.ec != std::errc() || parsed.ptr != text.data() + text.size()) {
+    if (!ParseCsvNumber(text, &v)) {
       diag->Add({.file = table.file,
                  .line = line,
                  .column = static_cast<int>(column + 1),
@@ -176,6 +218,58 @@ std::vector<double> NumericColumn(const CsvTable& table, size_t column, Diagnost
     values.push_back(v);
   }
   return values;
+}
+
+bool ParseCsvNumber(std::string_view text, double* value) {
+  // from_chars takes no '+'; "+1.5" is a number all the same (but "+-1" and "+" are not)
+  if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+  if (text.empty()) return false;
+  const auto parsed = std::from_chars(text.data(), text.data() + text.size(), *value);
+  return parsed.ec == std::errc() && parsed.ptr == text.data() + text.size();
+}
+
+std::vector<std::vector<double>> NumericColumns(const CsvTable& table, Diagnostics* diag) {
+  // the whole file's way of writing numbers first: one message, not one per cell
+  for (size_t r = 0; r < table.rows.size() && r < 50; ++r) {
+    for (const std::string& cell : table.rows[r]) {
+      if (table.delimiter != ',' && LooksLikeDecimalComma(cell)) {
+        diag->Add({.file = table.file,
+                   .line = table.row_line[r],
+                   .value = cell,
+                   .rule = "the numbers are written with a decimal comma",
+                   .fix = "biofid reads '.' as the decimal mark: export the file with '.' (and ';' "
+                          "or ',' between cells)"});
+        return {};
+      }
+      if (table.rows[r].size() == 1 && LooksLikeSeveralValues(cell)) {
+        diag->Add({.file = table.file,
+                   .line = table.row_line[r],
+                   .value = cell,
+                   .rule = "the row is one cell that holds several values: the file uses another "
+                           "delimiter",
+                   .fix = "biofid reads ';', ',' or tab between cells"});
+        return {};
+      }
+    }
+  }
+  std::vector<std::vector<double>> columns;
+  size_t dropped = 0, kept = 0;
+  for (size_t c = 0; c < table.num_columns(); ++c) {
+    Diagnostics cells;
+    columns.push_back(NumericColumn(table, c, &cells));
+    for (const Diagnostic& d : cells.items()) {
+      if (kept < kMaxCsvCellDiagnostics) {
+        diag->Add(d);
+        ++kept;
+      } else {
+        ++dropped;
+      }
+    }
+  }
+  if (dropped > 0) {
+    diag->Add({.file = table.file, .rule = fmt::format("and {} more cells like these", dropped)});
+  }
+  return columns;
 }
 
 }  // namespace biofid
