@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -54,7 +55,8 @@ class Run {
     ++evaluations_;
     return CalcDerivatives(m_, p_, s_, t, x, xdot, &ws_, eval_);
   }
-  // evaluation at the start of a step: discrete updates, then the step's first slope
+  // evaluation at the start of a step: the step's first slope (reused from the last stage of
+  // an accepted Dormand-Prince step), then the discrete updates
   bool Begin(double t, SimulationSummary* summary);
   SimulationStatus Check(double t) const;
   // why an evaluation at (t, x) failed: a non-finite state, else a singular mass matrix
@@ -85,12 +87,20 @@ class Run {
   EvalOptions eval_;
   T energy0_ = T(0.0);
   long steps_ = 0, rejected_ = 0, evaluations_ = 0;
+  // k_[6] holds the derivative at the current state and time, evaluated last (the workspace
+  // holds that evaluation too): Dormand-Prince's first same as last
+  bool last_stage_current_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 
 template <class T>
 bool Run<T>::Begin(double t, SimulationSummary* summary) {
-  if (!Eval(t, s_.x.data(), k_[0].data())) return false;
+  if (last_stage_current_) {
+    std::swap(k_[0], k_[6]);  // the same evaluation at the same (t, x): no need to repeat it
+    last_stage_current_ = false;
+  } else if (!Eval(t, s_.x.data(), k_[0].data())) {
+    return false;
+  }
   bool changed = false;
   for (size_t i = 0; i < m_.joint_elements.size() + m_.point_elements.size(); ++i) {
     const bool joint = i < m_.joint_elements.size();
@@ -300,6 +310,7 @@ SimulationStatus Run<T>::Integrate(double t_end, Trace<T>* trace, SimulationSumm
   }
   const long samples = std::lround(t_end / o_.output_interval);
   double h = std::min(o_.step, o_.max_step);
+  last_stage_current_ = false;  // a new start (settling, then the run) evaluates afresh
   double t = 0.0;
   for (long sample = 0;; ++sample) {
     t = sample * o_.output_interval;
@@ -348,6 +359,7 @@ SimulationStatus Run<T>::Integrate(double t_end, Trace<T>* trace, SimulationSumm
       for (;;) {
         const bool last = ts + h >= t_next * (1 - kTimeSlack);
         const double step = last ? t_next - ts : h;
+        const double end = last ? t_next : ts + step;  // where the next step starts
         bool ok = true;
         for (int st = 1; st < 7; ++st) {
           for (size_t i = 0; i < n_; ++i) {
@@ -355,7 +367,8 @@ SimulationStatus Run<T>::Integrate(double t_end, Trace<T>* trace, SimulationSumm
             for (int j = 0; j < st; ++j) sum += kA[st][j] * k_[j][i];
             tmp_[i] = s_.x[i] + step * sum;
           }
-          ok = Eval(ts + kC[st] * step, tmp_.data(), k_[st].data()) && ok;
+          // the last stage at exactly the next step's start time, so that it is that step's first
+          ok = Eval(st == 6 ? end : ts + kC[st] * step, tmp_.data(), k_[st].data()) && ok;
           if (st == 6) {
             for (size_t i = 0; i < n_; ++i) x5_[i] = tmp_[i];  // row 7 of A is b5
           }
@@ -376,7 +389,8 @@ SimulationStatus Run<T>::Integrate(double t_end, Trace<T>* trace, SimulationSumm
             std::min(5.0, std::max(0.2, 0.9 * std::pow(std::max(err, 1e-10), -0.2)));
         if (ok && err <= 1.0) {
           for (size_t i = 0; i < n_; ++i) s_.x[i] = x5_[i];
-          ts = last ? t_next : ts + step;
+          ts = end;
+          last_stage_current_ = true;
           ++steps_;
           if (!last || factor < 1.0) h = std::min(o_.max_step, step * factor);
           break;

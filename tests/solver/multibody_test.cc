@@ -242,6 +242,27 @@ TEST_CASE("the adaptive integrator meets its tolerance and lands on the output t
   CHECK(summary.steps > 0);
 }
 
+TEST_CASE("the adaptive integrator reuses its last stage: 6 evaluations per attempted step") {
+  // Dormand-Prince's seventh stage is the derivative at the accepted step's end, which is the
+  // next step's first stage (first same as last, Hairer, Norsett, Wanner, Solving ODEs I, II.5)
+  const Model model = LoadModelFromString(Pendulum(1.0), "pendulum.yaml");
+  for (const double tolerance : {1e-4, 1e-8}) {
+    INFO("relative tolerance " << tolerance);
+    SimulationSummary summary;
+    Trace<double> trace;
+    SimulateOptions o{.duration = 1.0,
+                      .step = 1e-3,
+                      .output_interval = 1e-2,
+                      .integrator = Integrator::kAdaptive,
+                      .relative_tolerance = tolerance,
+                      .absolute_tolerance = 1e-3 * tolerance};
+    REQUIRE(Simulate(model, model.parameters.MakeDefaults(), o, &trace, &summary).ok);
+    REQUIRE(summary.steps > 100);
+    // the initial energy and the first step's first stage, then six per attempt
+    CHECK(summary.evaluations == 2 + 6 * (summary.steps + summary.rejected_steps));
+  }
+}
+
 TEST_CASE("semi-implicit Euler keeps the pendulum energy bounded") {
   const Model model = LoadModelFromString(Pendulum(1.0), "pendulum.yaml");
   SimulationSummary summary;
