@@ -37,10 +37,27 @@ void Widen(Range* r) {
   r->hi = std::ceil(r->hi / step) * step;
 }
 
+// Decimals that print every multiple of `step` exactly: 2.5 needs one, 0.25 two, 20 none.
+int TickDecimals(double step) {
+  for (int d = 0; d < 15; ++d) {
+    const double scaled = step * std::pow(10.0, d);
+    if (std::abs(scaled - std::round(scaled)) <= 1e-6 * scaled) return d;
+  }
+  return 15;
+}
+
 std::string FormatTick(double v, double step) {
-  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
   if (std::abs(v) < 1e-12 * step) v = 0;
-  return fmt::format("{:.{}f}", v, decimals);
+  return fmt::format("{:.{}f}", v, TickDecimals(step));
+}
+
+// The ticks of [lo, hi]: whole multiples of `step` (computed, not accumulated, so that a label
+// is the value at its position).
+std::vector<double> TickValues(double lo, double hi, double step) {
+  std::vector<double> out;
+  const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
+  for (double k = first; k <= last; k += 1) out.push_back(k * step);
+  return out;
 }
 
 // SVG path data in tenths of a pixel: an absolute first point, then relative steps ("l"),
@@ -202,12 +219,12 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
   // grid and ticks, attributes shared through groups
   const double xs = NiceStep(xr.hi - xr.lo, 5), ys = NiceStep(yr.hi - yr.lo, 5);
   std::string grid, xticks, yticks;
-  for (double v = xr.lo; v <= xr.hi + 1e-9 * xs; v += xs) {
+  for (const double v : TickValues(xr.lo, xr.hi, xs)) {
     grid += fmt::format("<path d=\"M{:.1f} {:.1f}V{:.1f}\"/>", X(v), top, top + ph);
     xticks += fmt::format(
         "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", X(v), top + ph + 14, FormatTick(v, xs));
   }
-  for (double v = yr.lo; v <= yr.hi + 1e-9 * ys; v += ys) {
+  for (const double v : TickValues(yr.lo, yr.hi, ys)) {
     grid += fmt::format("<path d=\"M{:.1f} {:.1f}H{:.1f}\"/>", left, Y(v), left + pw);
     yticks += fmt::format(
         "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", left - 4, Y(v) + 4, FormatTick(v, ys));

@@ -9,6 +9,7 @@ biofid_test(test_reports
     report_files_test.cc
     results_json_test.cc
     run_session_test.cc
+    svg_plot_test.cc
   DEPENDS biofid_reports SQLite::SQLite3)
 
 # End-to-end through the biofid command.
