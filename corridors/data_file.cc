@@ -4,16 +4,37 @@
 #include <charconv>
 #include <cmath>
 #include <regex>
+#include <set>
 
 #include <fmt/format.h>
 
 #include "core/csv.h"
 #include "core/diagnostics.h"
+#include "core/interpolate.h"
 #include "core/yaml_archive.h"
+#include "core/yaml_locator.h"
 #include "corridors/polygon_branches.h"
 #include "corridors/yaml_emit_archive.h"
 
 namespace biofid::corridors {
+
+template <class A>
+void Supplement::Serialize(A* a) {
+  a->Visit("of", &of, {.doc = "the publication it supplements", .non_empty = true});
+  a->Visit("url", &url, {.doc = "where the supplement is published", .optional = true});
+  a->Visit(
+      "doi",
+      &doi,
+      {.doc = "its DOI (instead of url)", .optional = true, .pattern = "10\\.[0-9]{4,9}/\\S+"});
+  a->Visit("file", &file, {.doc = "the supplement's file or table", .non_empty = true});
+}
+
+template <class A>
+void Digitisation::Serialize(A* a) {
+  a->Visit("tool", &tool, {.doc = "the digitising tool and its version", .non_empty = true});
+  a->Visit(
+      "figure", &figure, {.doc = "the figure digitised (publication, number)", .non_empty = true});
+}
 
 template <class A>
 void Digitization::Serialize(A* a) {
@@ -22,7 +43,12 @@ void Digitization::Serialize(A* a) {
   a->Visit(
       "commit", &commit, {.doc = "full commit hash", .optional = true, .pattern = "[0-9a-f]{40}"});
   a->Visit("path", &path, {.doc = "path of the file in the repository", .optional = true});
-  a->Visit("page", &page, {.doc = "web page or figure the numbers come from", .optional = true});
+  a->Visit(
+      "page",
+      &page,
+      {.doc = "web page or printed table the numbers were transcribed from", .optional = true});
+  a->Visit("supplement", &supplement, {.doc = "a paper's supplement the numbers come from"});
+  a->Visit("digitised", &digitised, {.doc = "a digitisation of a figure: tool and figure"});
 }
 
 template <class A>
@@ -51,6 +77,13 @@ void CurveSpec::Serialize(A* a) {
            "upper or lower branch of a closed polygon, split at its leftmost and rightmost points",
        .optional = true,
        .one_of = {"upper", "lower"}});
+  a->Visit("mean",
+           &mean,
+           {.doc = "with sd and k_sd: the curve mean + k_sd * sd (e.g. mean and SD in two files)",
+            .optional = true});
+  a->Visit("sd", &sd, {.doc = "the SD curve of mean + k_sd * sd", .optional = true});
+  a->Visit("k_sd", &k_sd, {.doc = "the SDs added to the mean (negative: below)"});
+  a->Visit("sort_by_x", &sort_by_x, {.doc = "sort this curve's points by x"});
 }
 
 template <class A>
@@ -75,6 +108,18 @@ void DataFormat::Serialize(A* a) {
       "x_column", &x_column, {.doc = "columns layout: name of the x column", .optional = true});
   a->Visit("x_unit", &x_unit, {.doc = "unit of the stored x values", .non_empty = true});
   a->Visit("y_unit", &y_unit, {.doc = "unit of the stored y values", .non_empty = true});
+  a->Visit(
+      "column_units",
+      &column_units,
+      {.doc = "units of columns that differ from x_unit / y_unit, by header", .optional = true});
+  a->Visit("sort_by_x",
+           &sort_by_x,
+           {.doc = "sort every curve's points by x (a stored time that runs backwards)"});
+  a->Visit("join",
+           &join,
+           {.doc = "data files of this folder (each with its own sidecar) whose curves join this "
+                   "file's",
+            .optional = true});
   a->Visit("curves",
            &curves,
            {.doc = "curves declared one by one (see docs/corridor-data.md)", .optional = true});
@@ -99,16 +144,67 @@ void Provenance::Serialize(A* a) {
   a->Visit("licence",
            &licence,
            {.doc = "licence of the source and copyright of the figures", .non_empty = true});
-  a->Visit(
-      "copied_from", &copied_from, {.doc = "file this is a verbatim copy of", .non_empty = true});
+  a->Visit("copied_from",
+           &copied_from,
+           {.doc = "the local file this is a verbatim copy of (e.g. a reference folder's)",
+            .optional = true});
   a->Visit(
       "notes", &notes, {.doc = "caveats: units, conventions, what is uncertain", .optional = true});
   a->Visit("format", &format, {.doc = "how to read the file"});
   a->Visit("construction", &construction, {.doc = "for corridors built by biofid: how"});
 }
 
+std::vector<std::pair<std::string, std::string>> CheckSource(const Provenance& p) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const Digitization& s = p.source;
+  const bool repository = !s.repository.empty() || !s.commit.empty() || !s.path.empty();
+  const int kinds = (repository ? 1 : 0) + (s.supplement ? 1 : 0) + (s.digitised ? 1 : 0) +
+                    (s.page.empty() ? 0 : 1) + (p.construction ? 1 : 0);
+  if (kinds == 0) {
+    out.push_back({"source",
+                   "says who made the numbers but not where they come from: give a public "
+                   "repository (repository, commit, path), a paper's supplement (supplement: {of, "
+                   "url or doi, file}), a digitisation (digitised: {tool, figure}) or a page"});
+  } else if (kinds > 1 && !p.construction) {
+    out.push_back({"source",
+                   "names more than one origin of the numbers (repository, supplement, "
+                   "digitised, page): give the one they were taken from"});
+  }
+  if (repository && (s.repository.empty() || s.commit.empty() || s.path.empty())) {
+    out.push_back({s.repository.empty() ? "source.repository"
+                   : s.commit.empty()   ? "source.commit"
+                                        : "source.path",
+                   "a repository source needs the repository (owner/name), the full commit hash "
+                   "and the file's path in it"});
+  }
+  if (s.supplement && s.supplement->url.empty() && s.supplement->doi.empty()) {
+    out.push_back({"source.supplement", "needs the supplement's url or doi"});
+  }
+  return out;
+}
+
+Diagnostic DataFile::UnitProblem(const std::string& key,
+                                 const std::string& unit,
+                                 std::string rule) const {
+  Diagnostic d{.file = ProvenancePath(path).string(), .key = key, .value = unit, .rule = rule};
+  if (const auto it = key_lines_.find(key); it != key_lines_.end()) {
+    d.line = it->second.first;
+    d.column = it->second.second;
+  }
+  return d;
+}
+
 std::filesystem::path ProvenancePath(const std::filesystem::path& data_file) {
   return data_file.string() + ".provenance.yaml";
+}
+
+std::optional<Diagnostic> MissingProvenance(const std::filesystem::path& data_file) {
+  std::error_code ec;
+  if (std::filesystem::exists(ProvenancePath(data_file), ec)) return std::nullopt;
+  return Diagnostic{.file = data_file.string(),
+                    .rule = fmt::format("has no provenance file {}",
+                                        ProvenancePath(data_file).filename().string()),
+                    .fix = "every data file needs one: see docs/corridor-data.md"};
 }
 
 std::vector<std::string> DataFile::CurveNames() const {
@@ -138,12 +234,9 @@ DataFile::Units DataFile::UnitsOf(const std::string& name) const {
 Curve DataFile::ReadCurveAsStored(const std::string& name) const {
   const Column& c = Find(name);
   Diagnostics diag;
-  const std::string sidecar = ProvenancePath(path).string();
   const UnitParse xu = ParseUnit(c.x_unit), yu = ParseUnit(c.y_unit);
-  if (!xu.ok())
-    diag.Add({.file = sidecar, .key = "format.x_unit", .value = c.x_unit, .rule = xu.error});
-  if (!yu.ok())
-    diag.Add({.file = sidecar, .key = "format.y_unit", .value = c.y_unit, .rule = yu.error});
+  if (!xu.ok()) diag.Add(UnitProblem(c.x_unit_key, c.x_unit, xu.error));
+  if (!yu.ok()) diag.Add(UnitProblem(c.y_unit_key, c.y_unit, yu.error));
   diag.ThrowIfAny();
   return Convert(c, xu.unit->dimension, yu.unit->dimension, false);
 }
@@ -151,13 +244,16 @@ Curve DataFile::ReadCurveAsStored(const std::string& name) const {
 Curve DataFile::ReadCurve(const std::string& name, Dimension x_dim, Dimension y_dim) const {
   const Column& column = Find(name);
   Diagnostics diag;
-  const std::string sidecar = ProvenancePath(path).string();
   const UnitParse xu = ParseUnit(column.x_unit, x_dim);
   const UnitParse yu = ParseUnit(column.y_unit, y_dim);
-  if (!xu.ok())
-    diag.Add({.file = sidecar, .key = "format.x_unit", .value = column.x_unit, .rule = xu.error});
-  if (!yu.ok())
-    diag.Add({.file = sidecar, .key = "format.y_unit", .value = column.y_unit, .rule = yu.error});
+  if (!xu.ok()) {
+    diag.Add(UnitProblem(
+        column.x_unit_key, column.x_unit, fmt::format("curve '{}': {}", name, xu.error)));
+  }
+  if (!yu.ok()) {
+    diag.Add(UnitProblem(
+        column.y_unit_key, column.y_unit, fmt::format("curve '{}': {}", name, yu.error)));
+  }
   diag.ThrowIfAny();
   return Convert(column, x_dim, y_dim, x_dim == Dimension::Time());
 }
@@ -170,15 +266,16 @@ Curve DataFile::Convert(const Column& column,
   const double fx = SiFactor(column.x_unit, x_dim), fy = SiFactor(column.y_unit, y_dim);
   const auto& xs = column.x;
   const auto& ys = column.y;
+  const std::string& where = column.file.empty() ? path : column.file;
   if (xs.size() != ys.size()) {
-    ThrowInputError({.file = path,
+    ThrowInputError({.file = where,
                      .line = column.lines.empty() ? 0 : column.lines.front(),
                      .column = column.y_column,
                      .key = name,
                      .rule = fmt::format("x has {} values but y has {}", xs.size(), ys.size())});
   }
   if (xs.size() < 2) {
-    ThrowInputError({.file = path,
+    ThrowInputError({.file = where,
                      .key = name,
                      .rule = fmt::format("has {} points, at least 2 are needed", xs.size())});
   }
@@ -193,7 +290,7 @@ Curve DataFile::Convert(const Column& column,
     for (size_t i = 1; i < c.x.size(); ++i) {
       if (!(c.x[i] > c.x[i - 1])) {
         ThrowInputError(
-            {.file = path,
+            {.file = where,
              .line = i < column.lines.size() ? column.lines[i] : 0,
              .column = column.x_column,
              .key = name,
@@ -214,6 +311,24 @@ struct Block {
   std::vector<double> values;
 };
 
+}  // namespace
+
+void DataFile::SortByX(Column* c) {
+  std::vector<size_t> order(c->x.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(
+      order.begin(), order.end(), [&](size_t a, size_t b) { return c->x[a] < c->x[b]; });
+  DataFile::Column sorted = *c;
+  for (size_t i = 0; i < order.size(); ++i) {
+    sorted.x[i] = c->x[order[i]];
+    sorted.y[i] = c->y[order[i]];
+    if (order[i] < c->lines.size() && i < sorted.lines.size()) sorted.lines[i] = c->lines[order[i]];
+  }
+  *c = std::move(sorted);
+}
+
+namespace {
+
 std::vector<Block> Blocks(const CsvTable& table, size_t column, Diagnostics* diag) {
   std::vector<Block> out;
   bool open = false;
@@ -226,13 +341,13 @@ std::vector<Block> Blocks(const CsvTable& table, size_t column, Diagnostics* dia
     if (!open) out.push_back({r, {}});
     open = true;
     double v = 0.0;
-    const auto parsed = std::from_chars(text.data(), text.data() + text.size(), v);
+    const bool number = ParseCsvNumber(text, &v);
     const Diagnostic where{.file = table.file,
                            .line = table.row_line[r],
                            .column = static_cast<int>(column + 1),
                            .key = fmt::format("column {}", column + 1),
                            .value = text};
-    if (parsed.ec != std::errc() || parsed.ptr != text.data() + text.size()) {
+    if (!number) {
       Diagnostic d = where;
       d.rule = "expected a number";
       diag->Add(d);
@@ -306,7 +421,9 @@ class Loader {
 
 }  // namespace
 
-DataFile LoadDataFile(const std::filesystem::path& file) {
+DataFile LoadDataFile(const std::filesystem::path& file) { return LoadDataFileAt(file, 0); }
+
+DataFile LoadDataFileAt(const std::filesystem::path& file, int depth) {
   DataFile out;
   out.path = file.string();
   const auto sidecar = ProvenancePath(file);
@@ -315,27 +432,26 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
     ThrowInputError(
         {.file = out.path, .rule = "the data file does not exist", .fix = "check the path"});
   }
-  if (!std::filesystem::exists(sidecar, ec)) {
-    ThrowInputError({.file = out.path,
-                     .rule = fmt::format("has no provenance file {}", sidecar.filename().string()),
-                     .fix = "every data file needs one: see docs/corridor-data.md"});
-  }
+  if (const auto missing = MissingProvenance(file)) ThrowInputError(*missing);
   Diagnostics diag;
-  out.provenance = ReadYamlFile<Provenance>(sidecar, &diag);
+  const std::string side = sidecar.string();
+  const YAML::Node root = LoadYamlFile(sidecar, &diag);
+  if (diag.empty()) out.provenance = ReadYaml<Provenance>(root, side, &diag);
+  diag.ThrowIfAny();
+  const YamlLocator at(root, side);
+  for (const auto& [key, rule] : CheckSource(out.provenance)) diag.Add(at.AtKey(key, "", rule));
   diag.ThrowIfAny();
   const DataFormat& f = out.provenance.format;
-  const std::string side = sidecar.string();
   if (f.header_rows > 0 && f.name_row > f.header_rows) {
-    ThrowInputError({.file = side,
-                     .key = "format.name_row",
-                     .value = std::to_string(f.name_row),
-                     .rule = fmt::format("must be at most header_rows = {}", f.header_rows)});
+    ThrowInputError(at.AtKey("format.name_row",
+                             std::to_string(f.name_row),
+                             fmt::format("must be at most header_rows = {}", f.header_rows)));
   }
   if (f.layout == "explicit" && f.curves.empty()) {
     ThrowInputError(
-        {.file = side,
-         .key = "format.curves",
-         .rule = "layout explicit declares its curves under `curves:`, and there are none"});
+        at.AtKey("format.curves",
+                 "",
+                 "layout explicit declares its curves under `curves:`, and there are none"));
   }
 
   const CsvTable table = ReadCsv(
@@ -343,6 +459,40 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
       {.delimiter = f.delimiter == "auto" ? '\0' : f.delimiter[0], .header_rows = f.header_rows});
   const Loader loader(table, f, side, &diag);
   const size_t n = table.num_columns();
+
+  // units per column, by header
+  std::map<std::string, std::string> column_units;
+  for (const auto& [header, unit] : f.column_units) {
+    std::vector<std::string> headers;
+    bool found = false;
+    for (size_t c = 0; c < n; ++c) {
+      headers.push_back(loader.Header(c));
+      found = found || headers.back() == header;
+    }
+    if (!found) {
+      const std::string guess = DidYouMean(header, headers);
+      diag.Add(at.AtKey("format.column_units",
+                        header,
+                        fmt::format("no column has this header in row {}", f.name_row),
+                        guess.empty() ? "" : fmt::format("did you mean '{}'?", guess)));
+      continue;
+    }
+    column_units[header] = unit;
+    out.transformations.push_back(
+        fmt::format("column '{}' read in {} (the sidecar's column_units)", header, unit));
+  }
+  auto unit_of = [&](size_t column,
+                     const std::string& fallback,
+                     const std::string& fallback_key,
+                     std::string* key) {
+    const auto it = column_units.find(loader.Header(column));
+    if (it == column_units.end()) {
+      *key = fallback_key;
+      return fallback;
+    }
+    *key = "format.column_units";
+    return it->second;
+  };
 
   // the layout's curves: every column numeric, ragged at the end only
   using Column = DataFile::Column;
@@ -354,16 +504,18 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
                  .lines = {},
                  .x_column = static_cast<int>(x + 1),
                  .y_column = static_cast<int>(y + 1),
-                 .x_unit = f.x_unit,
-                 .y_unit = f.y_unit};
+                 .x_unit = {},
+                 .y_unit = {}};
+        c.x_unit = unit_of(x, f.x_unit, "format.x_unit", &c.x_unit_key);
+        c.y_unit = unit_of(y, f.y_unit, "format.y_unit", &c.y_unit_key);
         c.lines.assign(table.row_line.begin(),
                        table.row_line.begin() + static_cast<std::ptrdiff_t>(
                                                     std::min(c.x.size(), table.row_line.size())));
         return c;
       };
   if (f.layout != "explicit") {
-    std::vector<std::vector<double>> values;
-    for (size_t c = 0; c < n; ++c) values.push_back(NumericColumn(table, c, &diag));
+    std::vector<std::vector<double>> values = NumericColumns(table, &diag);
+    values.resize(n);  // none when the cells cannot be read at all (one message says why)
     if (f.layout == "pairs") {
       if (n % 2 != 0) {
         diag.Add({.file = out.path,
@@ -376,10 +528,7 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
                         ? 0
                         : table.FindColumn(f.x_column, static_cast<size_t>(f.name_row - 1));
       if (x < 0) {
-        diag.Add({.file = side,
-                  .key = "format.x_column",
-                  .value = f.x_column,
-                  .rule = "no column of that name in the file"});
+        diag.Add(at.AtKey("format.x_column", f.x_column, "no column of that name in the file"));
       } else {
         for (size_t c = 0; c < n; ++c) {
           if (c == static_cast<size_t>(x)) continue;
@@ -400,7 +549,54 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
       }
     }
   }
-  const size_t layout_curves = out.columns_.size();
+
+  // curves of joined files (each read by its own sidecar)
+  for (size_t j = 0; j < f.join.size(); ++j) {
+    const std::string key = fmt::format("format.join[{}]", j);
+    const std::filesystem::path other = file.parent_path() / f.join[j];
+    if (depth > 0) {
+      diag.Add(at.AtKey(key, f.join[j], "a joined file cannot join further files"));
+      continue;
+    }
+    if (other.lexically_normal() == file.lexically_normal()) {
+      diag.Add(at.AtKey(key, f.join[j], "names this file itself"));
+      continue;
+    }
+    try {
+      const DataFile joined = LoadDataFileAt(other, depth + 1);
+      std::vector<std::string> names;
+      for (Column c : joined.columns_) {
+        if (std::any_of(out.columns_.begin(), out.columns_.end(), [&](const Column& k) {
+              return k.name == c.name;
+            })) {
+          diag.Add(
+              at.AtKey(key,
+                       f.join[j],
+                       fmt::format("its curve '{}' has the name of a curve of this file", c.name),
+                       "rename one of them in a sidecar's curves: (with `of:`)"));
+          continue;
+        }
+        if (c.file.empty()) c.file = joined.path;
+        c.x_unit_key = c.y_unit_key = key;
+        names.push_back(c.name);
+        out.columns_.push_back(std::move(c));
+      }
+      const Digitization& src = joined.provenance.source;
+      out.transformations.push_back(
+          fmt::format("curves {} joined from {} (its own sidecar: numbers by {}{})",
+                      fmt::join(names, ", "),
+                      f.join[j],
+                      src.by,
+                      src.repository.empty()
+                          ? ""
+                          : fmt::format(", {} @ {}", src.repository, src.commit.substr(0, 7))));
+      for (const std::string& t : joined.transformations)
+        out.transformations.push_back(f.join[j] + ": " + t);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.Add(d);
+    }
+  }
+  const size_t source_curves = out.columns_.size();
 
   // declared curves
   for (size_t i = 0; i < f.curves.size(); ++i) {
@@ -410,35 +606,99 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
                     const std::string& value,
                     const std::string& rule,
                     const std::string& fix = "") {
-      diag.Add({.file = side, .key = key + what, .value = value, .rule = rule, .fix = fix});
+      diag.Add(at.AtKey(key + what, value, rule, fix));
     };
     for (const auto& c : out.columns_) {
       if (c.name == s.name) fail(".name", s.name, "a curve of this name exists already");
     }
     const bool by_columns = !s.x.empty() || !s.y.empty();
-    if (by_columns == !s.of.empty()) {
-      fail("", s.name, "give either `of:` (a layout curve) or both `x:` and `y:` (column headers)");
+    const bool by_sd = !s.mean.empty() || !s.sd.empty() || s.k_sd.has_value();
+    if ((by_columns ? 1 : 0) + (s.of.empty() ? 0 : 1) + (by_sd ? 1 : 0) != 1) {
+      fail("",
+           s.name,
+           "give one of `of:` (a curve of the layout or of a joined file), both `x:` and `y:` "
+           "(column headers), or `mean:`, `sd:` and `k_sd:`");
       continue;
     }
+    auto find_source = [&](const std::string& name, size_t end) -> const Column* {
+      for (size_t k = 0; k < end; ++k) {
+        if (out.columns_[k].name == name) return &out.columns_[k];
+      }
+      return nullptr;
+    };
+    auto unknown = [&](const std::string& what, const std::string& name, size_t end) {
+      std::vector<std::string> names;
+      for (size_t k = 0; k < end; ++k) names.push_back(out.columns_[k].name);
+      const std::string guess = DidYouMean(name, names);
+      fail(what,
+           name,
+           "no curve of that name to derive from",
+           guess.empty() ? fmt::format("curves: {}", fmt::join(names, ", "))
+                         : fmt::format("did you mean '{}'?", guess));
+    };
     Column c;
     if (!s.of.empty()) {
-      const auto it =
-          std::find_if(out.columns_.begin(),
-                       out.columns_.begin() + static_cast<std::ptrdiff_t>(layout_curves),
-                       [&](const Column& k) { return k.name == s.of; });
-      if (it == out.columns_.begin() + static_cast<std::ptrdiff_t>(layout_curves)) {
-        std::vector<std::string> names;
-        for (size_t k = 0; k < layout_curves; ++k) names.push_back(out.columns_[k].name);
-        const std::string guess = DidYouMean(s.of, names);
-        fail(".of",
-             s.of,
-             "no layout curve of that name",
-             guess.empty() ? "" : fmt::format("did you mean '{}'?", guess));
+      const Column* from = find_source(s.of, source_curves);
+      if (from == nullptr) {
+        unknown(".of", s.of, source_curves);
         continue;
       }
-      c = *it;
+      c = *from;
       if (s.block != 0)
         fail(".block", std::to_string(s.block), "applies to curves read from columns (`x:`, `y:`)");
+    } else if (by_sd) {
+      if (s.mean.empty() || s.sd.empty() || !s.k_sd) {
+        fail(s.mean.empty() ? ".mean"
+             : s.sd.empty() ? ".sd"
+                            : ".k_sd",
+             "",
+             "a mean + k_sd * sd curve needs mean, sd and k_sd");
+        continue;
+      }
+      const Column* mean = find_source(s.mean, out.columns_.size());
+      const Column* sd = find_source(s.sd, out.columns_.size());
+      if (mean == nullptr || sd == nullptr) {
+        if (mean == nullptr) unknown(".mean", s.mean, out.columns_.size());
+        if (sd == nullptr) unknown(".sd", s.sd, out.columns_.size());
+        continue;
+      }
+      // the SD in the mean's units, at the mean's x
+      const UnitParse mx = ParseUnit(mean->x_unit), my = ParseUnit(mean->y_unit);
+      const UnitParse sx = ParseUnit(sd->x_unit), sy = ParseUnit(sd->y_unit);
+      if (!mx.ok() || !my.ok() || !sx.ok() || !sy.ok() ||
+          !(mx.unit->dimension == sx.unit->dimension) ||
+          !(my.unit->dimension == sy.unit->dimension)) {
+        fail(".sd",
+             s.sd,
+             fmt::format("its units ({}, {}) are not those of the mean '{}' ({}, {})",
+                         sd->x_unit,
+                         sd->y_unit,
+                         s.mean,
+                         mean->x_unit,
+                         mean->y_unit));
+        continue;
+      }
+      std::vector<double> sd_x = sd->x;
+      for (double& v : sd_x) v *= sx.unit->factor / mx.unit->factor;
+      bool increasing = sd_x.size() >= 2;
+      for (size_t k = 1; increasing && k < sd_x.size(); ++k) increasing = sd_x[k] > sd_x[k - 1];
+      if (!increasing || mean->x.empty() ||
+          mean->x.front() < sd_x.front() - 1e-12 * std::abs(sd_x.front()) ||
+          mean->x.back() > sd_x.back() + 1e-12 * std::abs(sd_x.back())) {
+        fail(".sd",
+             s.sd,
+             fmt::format("must be a curve of increasing x that covers the mean's x from {} to {}",
+                         mean->x.empty() ? 0.0 : mean->x.front(),
+                         mean->x.empty() ? 0.0 : mean->x.back()),
+             "join the SD file of the same specimens");
+        continue;
+      }
+      c = *mean;
+      const double scale = *s.k_sd * sy.unit->factor / my.unit->factor;
+      for (size_t k = 0; k < c.x.size(); ++k)
+        c.y[k] += scale * InterpolateLinear(sd_x, sd->y, c.x[k]);
+      out.transformations.push_back(
+          fmt::format("{} = {} {:+g} x {} (the sidecar's curves)", s.name, s.mean, *s.k_sd, s.sd));
     } else {
       if (s.x.empty() || s.y.empty()) {
         fail(s.x.empty() ? ".x" : ".y", "", "is required with the other column");
@@ -502,12 +762,18 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
         c.lines.push_back(table.row_line[bx.first_row + k]);
       c.x_column = xc + 1;
       c.y_column = yc + 1;
-      c.x_unit = f.x_unit;
-      c.y_unit = f.y_unit;
+      c.x_unit = unit_of(static_cast<size_t>(xc), f.x_unit, "format.x_unit", &c.x_unit_key);
+      c.y_unit = unit_of(static_cast<size_t>(yc), f.y_unit, "format.y_unit", &c.y_unit_key);
     }
     c.name = s.name;
-    if (!s.x_unit.empty()) c.x_unit = s.x_unit;
-    if (!s.y_unit.empty()) c.y_unit = s.y_unit;
+    if (!s.x_unit.empty()) {
+      c.x_unit = s.x_unit;
+      c.x_unit_key = key + ".x_unit";
+    }
+    if (!s.y_unit.empty()) {
+      c.y_unit = s.y_unit;
+      c.y_unit_key = key + ".y_unit";
+    }
     if (!s.part.empty()) {
       std::string why;
       const auto branches = SplitPolygonBranches(c.x, c.y, &why);
@@ -526,9 +792,45 @@ DataFile LoadDataFile(const std::filesystem::path& file) {
       c.y = b.y;
       c.lines = std::move(lines);
     }
+    if (s.sort_by_x.value_or(false) && !f.sort_by_x.value_or(false)) {
+      DataFile::SortByX(&c);
+      out.transformations.push_back(
+          fmt::format("curve '{}' sorted by x (the sidecar's sort_by_x)", s.name));
+    }
     out.columns_.push_back(std::move(c));
   }
-  diag.ThrowIfAny();
+  if (f.sort_by_x.value_or(false)) {
+    for (Column& c : out.columns_) DataFile::SortByX(&c);
+    out.transformations.push_back(
+        "every curve sorted by x (the sidecar's sort_by_x: the stored "
+        "order runs backwards)");
+  }
+
+  // every unit a curve is stored in reads, at the line that declares it (once per key: the
+  // format's unit is every layout curve's)
+  std::set<std::string> unit_keys_reported;
+  for (const Column& c : out.columns_) {
+    for (const auto& [unit, key] :
+         {std::pair{&c.x_unit, &c.x_unit_key}, std::pair{&c.y_unit, &c.y_unit_key}}) {
+      const Diagnostic place = at.AtKey(*key, *unit, "");
+      out.key_lines_[*key] = {place.line, place.column};
+      if (!c.file.empty()) continue;  // a joined file's units were checked with it
+      const UnitParse u = ParseUnit(*unit);
+      if (!u.ok() && unit_keys_reported.insert(*key).second) {
+        const bool shared = key->rfind("format.curves[", 0) != 0;
+        diag.Add(at.AtKey(
+            *key, *unit, shared ? u.error : fmt::format("curve '{}': {}", c.name, u.error)));
+      }
+    }
+  }
+  // one message per problem: the same unit of several curves is reported once
+  Diagnostics unique;
+  std::set<std::string> seen;
+  for (const Diagnostic& d : diag.items()) {
+    const Diagnostic located = d.file == side && d.line == 0 ? at.Locate(d) : d;
+    if (seen.insert(located.Format()).second) unique.Add(located);
+  }
+  unique.ThrowIfAny();
   return out;
 }
 

@@ -24,22 +24,49 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/diagnostics.h"
 #include "core/signal.h"
 #include "core/units.h"
 #include "corridors/construction/build_corridor.h"
 
 namespace biofid::corridors {
 
+// A paper's supplementary material the numbers were taken from.
+struct Supplement {
+  std::string of;    // the publication it supplements (citation)
+  std::string url;   // where the supplement is published ...
+  std::string doi;   // ... or its DOI
+  std::string file;  // the supplement's file (or table) the numbers come from
+  template <class A>
+  void Serialize(A* a);
+};
+
+// Numbers digitised from a figure by whoever made the file (`by`).
+struct Digitisation {
+  std::string tool;    // e.g. "WebPlotDigitizer 4.6"
+  std::string figure;  // e.g. "Yamada 1970, Fig. 85"
+  template <class A>
+  void Serialize(A* a);
+};
+
+// Where the numbers were taken from: exactly one of a public repository (repository, commit
+// and path), a paper's supplement, a digitisation (tool and figure), or a page (a web page or
+// printed table they were transcribed from); a corridor biofid built says so in
+// `construction`. CheckSource() holds the rule, for the loader (lint) and the tests alike.
 struct Digitization {
   std::string by;          // who digitised or processed the numbers
   std::string repository;  // e.g. "saferhbm/validation"
   std::string commit;      // full commit hash of the repository
   std::string path;        // path of the file in the repository
-  std::string page;        // or a web page / figure reference
+  std::string page;        // or a web page / printed table
+  std::optional<Supplement> supplement;
+  std::optional<Digitisation> digitised;
   template <class A>
   void Serialize(A* a);
 };
@@ -47,9 +74,13 @@ struct Digitization {
 // One curve declared in the sidecar (see docs/corridor-data.md).
 struct CurveSpec {
   std::string name;
-  std::string of;      // derive from this curve of the layout ...
-  std::string x, y;    // ... or read these columns (header text in name_row)
-  std::string x_unit;  // units of this curve's stored values; default the format's
+  std::string of;    // derive from this curve of the layout (or of a joined file) ...
+  std::string x, y;  // ... or read these columns (header text in name_row) ...
+  std::string mean;  // ... or mean + k_sd * sd of two curves (e.g. in two joined files)
+  std::string sd;
+  std::optional<double> k_sd;
+  std::optional<bool> sort_by_x;  // sort the points by x (a time that runs backwards)
+  std::string x_unit;             // units of this curve's stored values; default the format's
   std::string y_unit;
   int block = 0;     // 1-based run of non-empty rows of the x and y columns; 0: there is one
   std::string part;  // "upper" or "lower" branch of a closed polygon; empty: the whole curve
@@ -60,12 +91,15 @@ struct CurveSpec {
 struct DataFormat {
   std::string delimiter = "auto";  // ";", "," or "auto"
   int header_rows = 1;
-  std::string layout = "pairs";   // "pairs", "columns" or "explicit"
-  int name_row = 1;               // 1-based header row holding curve names
-  std::string name_regex;         // optional: group 1 of it is the name
-  std::string x_column;           // "columns" layout: name of the shared x column
-  std::string x_unit;             // unit of x values as stored, e.g. "mm", "ms"
-  std::string y_unit;             // unit of y values as stored, e.g. "N", "kN"
+  std::string layout = "pairs";                     // "pairs", "columns" or "explicit"
+  int name_row = 1;                                 // 1-based header row holding curve names
+  std::string name_regex;                           // optional: group 1 of it is the name
+  std::string x_column;                             // "columns" layout: name of the shared x column
+  std::string x_unit;                               // unit of x values as stored, e.g. "mm", "ms"
+  std::string y_unit;                               // unit of y values as stored, e.g. "N", "kN"
+  std::map<std::string, std::string> column_units;  // header -> unit, where a column differs
+  std::optional<bool> sort_by_x;  // every curve sorted by x (the file's time runs backwards)
+  std::vector<std::string> join;  // data files (same folder) whose curves join this file's
   std::vector<CurveSpec> curves;  // further (or, with layout explicit, all) curves
   template <class A>
   void Serialize(A* a);
@@ -86,7 +120,7 @@ struct Provenance {
   std::optional<std::string> url;
   Digitization source;
   std::string licence;
-  std::string copied_from;  // where in the project's reference folder it was copied from
+  std::string copied_from;  // optional: the local file this is a verbatim copy of
   std::string notes;
   DataFormat format;
   std::optional<ConstructionProvenance> construction;  // only for constructed corridors
@@ -94,10 +128,17 @@ struct Provenance {
   void Serialize(A* a);
 };
 
+// The sidecar's source rule (Digitization): problems as (key, rule) pairs; none when valid.
+std::vector<std::pair<std::string, std::string>> CheckSource(const Provenance& p);
+
 class DataFile {
  public:
   std::string path;
   Provenance provenance;
+  // what the sidecar declares is done to the stored numbers on load (sorting, units per column,
+  // joined files, mean +- k SD curves), one sentence each, for the report; the numbers in the
+  // file are never edited
+  std::vector<std::string> transformations;
 
   // Names of the curves in the file, in file order, then the declared ones.
   std::vector<std::string> CurveNames() const;
@@ -116,25 +157,39 @@ class DataFile {
   Curve ReadCurveAsStored(const std::string& name) const;
 
  private:
-  friend DataFile LoadDataFile(const std::filesystem::path& file);
+  friend DataFile LoadDataFileAt(const std::filesystem::path& file, int depth);
   struct Column {
     std::string name;
     std::vector<double> x, y;        // raw numbers as stored
     std::vector<int> lines;          // file line of each x value, for messages
     int x_column = 0, y_column = 0;  // 1-based file columns, for messages
     std::string x_unit, y_unit;
+    std::string x_unit_key = "format.x_unit", y_unit_key = "format.y_unit";  // sidecar keys
+    std::string file;  // where the numbers are (a joined file's path), for messages
   };
   const Column& Find(const std::string& name) const;
+  // Sorts a column's points by x, stably (equal x keep their order; a time history then names
+  // them as not increasing).
+  static void SortByX(Column* c);
   Curve Convert(const Column& column, Dimension x, Dimension y, bool time_history) const;
+  // A unit diagnostic at the sidecar's line of `key`.
+  Diagnostic UnitProblem(const std::string& key, const std::string& unit, std::string rule) const;
   std::vector<Column> columns_;
+  std::map<std::string, std::pair<int, int>> key_lines_;  // sidecar key -> (line, column)
 };
 
-// Loads a data file with its sidecar; every problem (missing sidecar, malformed sidecar, bad
-// numbers with file:line:column, empty file, unknown or ambiguous columns, a polygon that cannot
-// be split) is reported as one InputError.
+// Loads a data file with its sidecar; every problem (missing sidecar, malformed sidecar, a
+// source that says nowhere the numbers come from, bad numbers with file:line:column, empty
+// file, unknown or ambiguous columns, a unit that does not read, a polygon that cannot be
+// split, a joined file that fails) is reported as one InputError, each problem once and at its
+// line of the sidecar or the data file.
 DataFile LoadDataFile(const std::filesystem::path& file);
+// The same for a file joined `depth` levels deep (a joined file cannot join further files).
+DataFile LoadDataFileAt(const std::filesystem::path& file, int depth);
 
 // The sidecar path of a data file.
 std::filesystem::path ProvenancePath(const std::filesystem::path& data_file);
+// The diagnostic for a data file without its sidecar, or nothing (lint and the loader use it).
+std::optional<Diagnostic> MissingProvenance(const std::filesystem::path& data_file);
 
 }  // namespace biofid::corridors

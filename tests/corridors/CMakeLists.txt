@@ -4,6 +4,7 @@ biofid_test(test_corridors
     arcgen_reference_test.cc
     construction_properties_test.cc
     data_file_format_test.cc
+    data_file_provenance_test.cc
     data_file_writer_test.cc
     data_files_test.cc
     mass_scaling_test.cc

@@ -1,6 +1,7 @@
 // The sidecar's read format (docs/corridor-data.md): explicit curves from named columns in either
 // order with their own units, blocks of rows, polygon branches, derived curves, and a clear
 // message (file:line:column, key, value, rule, fix) for every way a format can be wrong.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -17,7 +18,7 @@ using Catch::Matchers::Contains;
 
 const char* kProvenanceHead =
     R"(original: test fixture written by the test itself, not experimental data
-source: {by: the test}
+source: {by: the test, page: none (written by the test)}
 licence: none (fixture)
 copied_from: nowhere (fixture)
 )";
@@ -127,6 +128,24 @@ TEST_CASE("curves derived from layout curves, and a columns layout with ragged c
   CHECK(columns.ReadCurve("long", Dimension::Time(), Dimension::Force()).size() == 3);
 }
 
+TEST_CASE("a leading '+' is a number in every layout, and a decimal comma is one message") {
+  const DataFile f =
+      LoadDataFile(Write("plus_signs",
+                         "X;Y;T;F\n+0;0;0;+0\n+1.5;+2;1;+2.5\n",
+                         "  delimiter: \";\"\n  layout: explicit\n  x_unit: mm\n  y_unit: N\n"
+                         "  curves:\n    - {name: xy, x: X, y: Y}\n"));
+  CHECK_THAT(f.ReadCurveAsStored("xy").x, Catch::Matchers::Approx(std::vector<double>{0, 1.5e-3}));
+  const DataFile pairs = LoadDataFile(Write(
+      "plus_pairs", "a;a\n+0;+0\n+1;+2.5\n", "  delimiter: \";\"\n  x_unit: ms\n  y_unit: kN\n"));
+  CHECK(pairs.ReadCurveAsStored("a").y.back() == 2500.0);
+  std::string comma = "a;a\n";
+  for (int i = 0; i < 400; ++i) comma += std::to_string(i) + ",5;" + std::to_string(i) + ",25\n";
+  const std::string error =
+      LoadError(Write("decimal_comma", comma, "  delimiter: \";\"\n  x_unit: ms\n  y_unit: kN\n"));
+  CHECK_THAT(error, Contains("decimal comma"));
+  CHECK(std::count(error.begin(), error.end(), '\n') <= 1);
+}
+
 TEST_CASE("every mistake in a read format is named") {
   auto format_with = [](const std::string& curves) {
     return std::string(
@@ -195,11 +214,13 @@ TEST_CASE("every mistake in a read format is named") {
     CHECK_THAT(
         e,
         Contains(
-            "format.curves[0] = \"c1\": give either `of:` (a layout curve) or both `x:` and `y:`"));
-    CHECK_THAT(e, Contains("format.curves[1] = \"c2\": give either"));
+            "format.curves[0] = \"c1\": give one of `of:` (a curve of the layout or of a joined "
+            "file), both `x:` and `y:`"));
+    CHECK_THAT(e, Contains("format.curves[1] = \"c2\": give one of"));
     CHECK_THAT(
         e,
-        Contains("format.curves[2].of = \"b\": no layout curve of that name (did you mean 'a'?)"));
+        Contains("format.curves[2].of = \"b\": no curve of that name to derive from (did you mean "
+                 "'a'?)"));
     CHECK_THAT(e, Contains("format.curves[3].name = \"a\": a curve of this name exists already"));
   }
   SECTION("an explicit layout without curves, an unknown part, an unknown key") {
@@ -225,7 +246,8 @@ TEST_CASE("every mistake in a read format is named") {
         Contains(
             "curve = \"fd_uper\": no curve of that name in the file (did you mean 'fd_upper'?)"));
     CHECK_THROWS_WITH(f.ReadCurve("ft_upper", Dimension::Length(), Dimension::Force()),
-                      Contains("format.x_unit = \"ms\": unit 'ms' is a time, expected a length"));
+                      Contains("read_errors.csv.provenance.yaml:13:58: format.curves[2].x_unit = "
+                               "\"ms\": curve 'ft_upper': unit 'ms' is a time, expected a length"));
   }
 }
 

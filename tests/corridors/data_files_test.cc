@@ -97,9 +97,10 @@ TEST_CASE("every data file has provenance, loads, and every curve it declares re
     const DataFile data = LoadDataFile(file);
     CHECK(!data.provenance.original.empty());
     CHECK(!data.provenance.licence.empty());
-    if (!data.provenance.construction) {
-      CHECK_THAT(data.provenance.copied_from,
-                 Catch::Matchers::StartsWith("../shared/reference-data/"));
+    // where the numbers come from, by the loader's (and lint's) own rule: a copy of the team's
+    // reference folder is one valid source among repositories, supplements and digitisations
+    CHECK(CheckSource(data.provenance).empty());
+    if (!data.provenance.copied_from.empty()) {
       CHECK(fs::path(data.provenance.copied_from).filename() == file.filename());
     }
     const auto names = data.CurveNames();

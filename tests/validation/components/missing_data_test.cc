@@ -88,7 +88,7 @@ void WriteBand(const CaseResult& r, const CorridorResult& c, const fs::path& fil
   std::ofstream(file) << csv;
   std::ofstream(file.string() + ".provenance.yaml") << fmt::format(
       R"(original: test fixture written by tests/validation/components/missing_data_test.cc, not experimental data
-source: {{by: the test (a band around the model's own response)}}
+source: {{by: the test (a band around the model's own response), page: none (written by the test)}}
 licence: none (fixture)
 copied_from: nowhere (fixture)
 format: {{delimiter: ";", header_rows: 2, layout: pairs, name_row: 1, x_unit: "{}", y_unit: "{}"}}
