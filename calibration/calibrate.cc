@@ -24,7 +24,7 @@ std::vector<ScoreRow> ScoreTests(const validation::Catalog& catalog,
                     .after = a.score,
                     .status_before = validation::StatusName(b.status),
                     .status_after = validation::StatusName(a.status),
-                    .threshold = t->spec.gate.threshold});
+                    .threshold = a.gate.threshold});
   }
   return rows;
 }

@@ -409,6 +409,19 @@ class Binder {
           }
           terms.kind = *c.residuals == "peak" ? TermKind::kPeak : TermKind::kCorridor;
         }
+        if (t->time_origin && p->objective != ObjectiveKind::kScore &&
+            terms.kind != TermKind::kPeak) {
+          // the runner moves t = 0 to the onset (processing.time_origin); the differentiable
+          // processing does not, so only a peak, which does not depend on t = 0, can enter
+          diag_->Add(at_.At(cwhere,
+                            ckey,
+                            c.id,
+                            fmt::format("test '{}' declares processing.time_origin, which the "
+                                        "differentiable processing does not apply",
+                                        u.test),
+                            "use residuals: peak for this corridor"));
+          continue;
+        }
         if (p->objective != ObjectiveKind::kScore) {
           try {
             CorridorTerm probe(*loaded->corridor, spec->x, spec->y, terms);

@@ -86,27 +86,43 @@ void AddLintCommand(CLI::App& app, int* exit_code) {
     *exit_code = RunGuarded([&] {
       Diagnostics diag = CheckDataProvenance(CatalogOptionsOf(*args).data_root / "corridors/data");
       size_t tests = 0;
+      validation::GatePolicy policy;
       try {
-        tests = Load(*args).tests.size();
+        const validation::Catalog catalog = Load(*args);
+        tests = catalog.tests.size();
+        policy = catalog.gate_policy;
       } catch (const InputError& e) {
         for (const auto& d : e.diagnostics()) diag.Add(d);
       }
       diag.ThrowIfAny();
       fmt::print("lint: {} test cases and their data are valid\n", tests);
+      if (!policy.file.empty()) {
+        fmt::print("gate policy {}: threshold {:.2f} ({}), {} known failure{}\n",
+                   policy.file,
+                   policy.threshold,
+                   policy.reason,
+                   policy.known_failures.size(),
+                   policy.known_failures.size() == 1 ? "" : "s");
+      }
       return kExitOk;
     });
   });
 }
 
 void AddSchemaCommand(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand("schema", "Print the JSON Schema of catalog test cases");
+  auto* sub = app.add_subcommand(
+      "schema", "Print the JSON Schema of catalog test cases (or, with --gate, of gate.yaml)");
   auto out = std::make_shared<std::string>();
+  auto gate = std::make_shared<bool>(false);
   sub->add_option("--out", *out, "write to this file instead of standard output");
-  sub->callback([out, exit_code] {
+  sub->add_flag("--gate", *gate, "the schema of the catalog's gate policy, gate.yaml");
+  sub->callback([out, gate, exit_code] {
     *exit_code = RunGuarded([&] {
       const std::string text =
-          MakeJsonSchema<validation::TestCase>("biofid catalog test case",
-                                               "https://biofid.example/schema/test-case.json")
+          (*gate ? MakeJsonSchema<validation::GatePolicy>("biofid catalog gate policy",
+                                                          "https://biofid.example/schema/gate.json")
+                 : MakeJsonSchema<validation::TestCase>(
+                       "biofid catalog test case", "https://biofid.example/schema/test-case.json"))
               .dump(2) +
           "\n";
       if (out->empty()) {

@@ -19,6 +19,18 @@ Extent Empty() { return {HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL}; }
 
 }  // namespace
 
+const char* XyPartName(XyPart part) {
+  switch (part) {
+    case XyPart::kDerived:
+      return "derived";
+    case XyPart::kLoading:
+      return "loading";
+    case XyPart::kLoadingAndUnloading:
+      return "loading_and_unloading";
+  }
+  return "derived";
+}
+
 Extent ExtentOf(const XyBand& band) {
   Extent e = Empty();
   Extend(band.lower, &e);

@@ -30,10 +30,20 @@ struct TimeBand {
   std::optional<Curve> mean;
 };
 
+// Which part of an x-y response an XyBand rates (validation/ratings/xy_path.h): declared by the
+// catalog (`xy_part:`) or derived from the band's forces.
+enum class XyPart {
+  kDerived,              // loading unless the band's force falls below 80 % of its peak at its end
+  kLoading,              // up to the response's largest x (deflection)
+  kLoadingAndUnloading,  // to the response's last point at or above the band's final y
+};
+const char* XyPartName(XyPart part);
+
 struct XyBand {
   Curve lower;
   Curve upper;
   std::optional<Curve> mean;
+  XyPart rated_part = XyPart::kDerived;
 };
 
 struct SpecimenSet {

@@ -111,20 +111,32 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
   }
   Diagnostics missing;
   for (const auto& t : run.tests) {
+    const bool known = !t.gate.known_failure.empty();
     GateLine line{.id = t.id,
                   .rating = {},
-                  .status = validation::StatusName(t.status),
+                  .status = StatusText(t),
                   .score = t.score,
                   .baseline = {},
                   .threshold = t.gate.threshold,
-                  .gated = t.gate.enabled};
+                  .gated = t.gate.enabled,
+                  .known_failure = known};
     std::vector<std::string> why, notes;
     if (t.status == CaseStatus::kErrored) {
       line.ok = false;
       why.push_back("errored: " + t.error);
+    } else if (known && t.status == CaseStatus::kPassed) {
+      line.ok = false;
+      why.push_back(fmt::format(
+          "a known failure passes now (score {:.3f} >= threshold {:.3f}): take it off the "
+          "known-failure list (gate.yaml) or say why it stays",
+          *t.score,
+          t.gate.threshold));
     } else if (t.gate.enabled && t.status == CaseStatus::kFailed) {
       line.ok = false;
       why.push_back(fmt::format("score {:.3f} < threshold {:.3f}", *t.score, t.gate.threshold));
+    }
+    if (known && t.status == CaseStatus::kFailed) {
+      notes.push_back("known failure: " + t.gate.known_failure);
     }
     std::vector<GateLine> rating_lines;
     if (o.baseline) {
@@ -167,8 +179,10 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
       }
     }
     if (why.empty()) {
-      if (!t.gate.enabled) notes.push_back("not gated");
+      if (!t.gate.enabled && !known) notes.push_back("not gated");
       if (t.status == CaseStatus::kNotRated) notes.push_back("not rated: does not gate");
+    } else if (known && t.status == CaseStatus::kFailed) {
+      why.push_back(notes.front());  // a known failure that also dropped: say both
     }
     line.reason = Join(why.empty() ? notes : why);
     v.passed = v.passed && line.ok;
@@ -243,8 +257,12 @@ std::string FormatGateTable(const GateVerdict& v) {
   }
   for (const auto* l : shown) {
     const std::string name = l->rating.empty() ? l->id : "  └ " + l->rating;
-    const std::string verdict =
-        !l->ok ? "FAIL" : (l->rating.empty() && l->gated && l->status != "missing" ? "pass" : "-");
+    const std::string verdict = !l->ok                                  ? "FAIL"
+                                : l->rating.empty() && l->known_failure ? "known"
+                                : l->rating.empty() && l->gated && l->status != "missing" &&
+                                        l->status != "not rated" && l->status != "not run"
+                                    ? "pass"
+                                    : "-";
     const std::string threshold = l->rating.empty() ? fmt::format("{:.3f}", l->threshold) : "";
     if (v.has_baseline) {
       const auto change = l->change();

@@ -1,5 +1,7 @@
 // The CI gate's verdict on a run. It fails when
-//   - a gated test's score is below its threshold (the catalog's `gate.threshold`),
+//   - a gated test's score is below its threshold (the catalog's policy, gate.yaml, or the
+//     test's own threshold with its reason),
+//   - a known failure (the policy's list) passes: the list must be kept honest,
 //   - any test errored (gated or not: a simulation that no longer runs is a regression), or,
 //     with a baseline (a results file or a run of the history),
 //   - any score — a test's, or one of its ratings' — dropped by more than `max_drop`, or a
@@ -41,6 +43,7 @@ struct GateLine {
   std::optional<double> baseline;  // the baseline's score, when there is a baseline
   double threshold = 0;
   bool gated = true;
+  bool known_failure = false;            // the policy lists the test as a known failure
   bool ok = true;                        // this line does not fail the gate
   std::string reason;                    // why it fails, or a note
   std::optional<double> change() const;  // score - baseline, when both exist

@@ -23,7 +23,7 @@ table{border-collapse:collapse;margin:.8em 0} td,th{border:1px solid #ccc;paddin
 th{background:#f3f3f3} td.n{text-align:right;font-variant-numeric:tabular-nums}
 table.subscores td{border:none;padding:0 6px 0 0;font-size:.9em}
 .badge,.grade{font-size:.62em;padding:2px 8px;border-radius:8px;vertical-align:middle;white-space:nowrap}
-.badge{color:#fff} .passed{background:#009E73}.failed{background:#D55E00}.not_rated{background:#777}.errored{background:#000}
+.badge{color:#fff} .passed{background:#009E73}.failed{background:#D55E00}.not_rated{background:#777}.errored{background:#000}.known_failure{background:#E69F00}.known_failure_passes{background:#CC79A7}
 .grade{font-size:.85em;border:1px solid #0003}
 h2 .grade{font-size:.62em}
 .g-excellent{background:#009E73;color:#fff}.g-good{background:#56B4E9;color:#000}.g-fair{background:#E69F00;color:#000}
@@ -149,12 +149,12 @@ std::string IndexHtml(const RunResult& run, const ReportOptions& options) {
         EscapeXml(t.id),
         EscapeXml(t.body_region),
         EscapeXml(t.subject_type),
-        validation::StatusName(t.status),
+        EscapeXml(StatusText(t)),
         ScoreText(t.score),
         GradeClassCss(g),
         GradeClassName(g),
         t.gate.threshold,
-        t.gate.enabled ? "" : " (not gated)");
+        EscapeXml(GateNote(t)));
     if (options.trends) {
       const auto it = options.trends->find(t.id);
       const auto points =

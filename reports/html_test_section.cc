@@ -174,11 +174,12 @@ std::string RenderHtmlTestSection(const CaseResult& t,
                                   const std::string& run_id) {
   std::string h = fmt::format(
       "<section class=\"test\" id=\"test-{0}\" data-status=\"{2}\">\n<h2>{1} <span class=\"badge "
-      "{2}\">{2}</span>{3}</h2>\n",
+      "{2}\">{4}</span>{3}</h2>\n",
       EscapeXml(t.id),
       EscapeXml(t.title),
-      validation::StatusName(t.status),  // also its CSS class
-      t.score ? " " + GradeBadge(*t.score) : "");
+      StatusClass(t),  // also its CSS class
+      t.score ? " " + GradeBadge(*t.score) : "",
+      EscapeXml(StatusText(t)));
   h += fmt::format(
       "<p class=\"meta\"><code>{}</code> · {} · {} · model part <code>{}</code> ({}) · "
       "<code>{}</code></p>\n",
@@ -194,8 +195,14 @@ std::string RenderHtmlTestSection(const CaseResult& t,
                     *t.score,
                     validation::GradeOf(*t.score),
                     t.gate.threshold,
-                    t.gate.enabled ? "" : " (not gated)",
-                    t.status == CaseStatus::kFailed ? " · <b>below the threshold</b>" : "");
+                    EscapeXml(GateNote(t)),
+                    StatusClass(t) == "failed"                 ? " · <b>below the threshold</b>"
+                    : StatusClass(t) == "known_failure_passes" ? " · <b>a known failure that now "
+                                                                 "passes: take it off the list</b>"
+                                                               : "");
+    if (!t.gate.threshold_reason.empty()) {
+      h += fmt::format("<p class=\"meta\">Threshold: {}</p>\n", EscapeXml(t.gate.threshold_reason));
+    }
   }
   if (!t.error.empty())
     h += fmt::format("<p class=\"error\">Errored: {}</p>\n", EscapeXml(t.error));

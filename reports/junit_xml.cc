@@ -55,6 +55,7 @@ bool RatesChannel(const CaseResult& t,
 }
 
 bool Gated(const CaseResult& t) { return t.gate.enabled && t.status == CaseStatus::kFailed; }
+bool KnownFailure(const CaseResult& t) { return !t.gate.known_failure.empty(); }
 
 std::string TestCase(const CaseResult& t, const std::string& channel, double time) {
   std::string props;
@@ -64,6 +65,9 @@ std::string TestCase(const CaseResult& t, const std::string& channel, double tim
   if (t.score) props += Property("grade", validation::GradeOf(*t.score));
   props += Property("threshold", fmt::format("{:g}", t.gate.threshold));
   props += Property("gated", t.gate.enabled ? "true" : "false");
+  if (!t.gate.threshold_reason.empty())
+    props += Property("threshold_reason", t.gate.threshold_reason);
+  if (KnownFailure(t)) props += Property("known_failure", t.gate.known_failure);
   double sum = 0, weights = 0;
   std::vector<std::string> rated;
   for (const auto& r : t.ratings) {
@@ -86,6 +90,22 @@ std::string TestCase(const CaseResult& t, const std::string& channel, double tim
   if (t.status == CaseStatus::kErrored) {
     body = fmt::format("      <failure type=\"errored\" message=\"{0}\">{0}</failure>\n",
                        Xml("errored: " + t.error));
+  } else if (KnownFailure(t) && t.status == CaseStatus::kPassed && !rated.empty()) {
+    const std::string message = fmt::format(
+        "a known failure passes now (test score {:.3f} >= threshold {:.3f}): take it off the "
+        "known-failure list (gate.yaml); known failure: {}",
+        *t.score,
+        t.gate.threshold,
+        t.gate.known_failure);
+    body =
+        fmt::format("      <failure type=\"known_failure_passes\" message=\"{0}\">{0}</failure>\n",
+                    Xml(message));
+  } else if (KnownFailure(t) && t.status == CaseStatus::kFailed) {
+    body = fmt::format("      <skipped message=\"{}\"/>\n",
+                       Xml(fmt::format("known failure (test score {:.3f} < threshold {:.3f}): {}",
+                                       *t.score,
+                                       t.gate.threshold,
+                                       t.gate.known_failure)));
   } else if (Gated(t) && !rated.empty()) {
     std::string on_channel;
     for (const auto& r : rated) on_channel += (on_channel.empty() ? "" : ", ") + r;

@@ -93,11 +93,11 @@ std::string IndexSection(const RunResult& run, const ReportOptions& options) {
                       PlotFileStem(t.id),
                       Cell(t.body_region),
                       Cell(t.subject_type),
-                      validation::StatusName(t.status),
+                      StatusText(t),
                       ScoreText(t.score),
                       GradeClassName(ClassOf(t)),
                       t.gate.threshold,
-                      t.gate.enabled ? "" : " (not gated)");
+                      Cell(GateNote(t)));
     if (options.trends) {
       const auto points = PointsOf(t, options, run.run_id);
       const auto change = LastChange(points);
@@ -174,13 +174,13 @@ std::string Section(const CaseResult& t,
                     Cell(t.subject_type),
                     t.model_part,
                     Cell(t.model_state),
-                    validation::StatusName(t.status));
+                    StatusText(t));
   if (t.score) {
     md += fmt::format(" · score **{:.3f}** ({}) · gate threshold {:.2f}{}",
                       *t.score,
                       validation::GradeOf(*t.score),
                       t.gate.threshold,
-                      t.gate.enabled ? "" : " (not gated)");
+                      Cell(GateNote(t)));
   }
   md += "\n\n";
   if (!t.error.empty()) md += fmt::format("> **Errored:** {}\n\n", Cell(t.error));

@@ -61,4 +61,32 @@ std::optional<double> LastChange(const std::vector<TrendPoint>& points) {
   return std::nullopt;
 }
 
+std::string StatusClass(const validation::CaseResult& t) {
+  using validation::CaseStatus;
+  if (!t.gate.known_failure.empty() && t.status == CaseStatus::kFailed) return "known_failure";
+  if (!t.gate.known_failure.empty() && t.status == CaseStatus::kPassed) {
+    return "known_failure_passes";
+  }
+  return validation::StatusName(t.status);
+}
+
+std::string StatusText(const validation::CaseResult& t) {
+  using validation::CaseStatus;
+  const std::string c = StatusClass(t);
+  if (c == "known_failure") return "known failure";
+  if (c == "known_failure_passes") return "known failure passes";
+  if (t.status == CaseStatus::kNotRated) return "not rated";
+  if (t.status == CaseStatus::kNotRun) return "not run";
+  if (t.status == CaseStatus::kPassed && t.score &&
+      std::string(validation::GradeOf(*t.score)) == "poor") {
+    return fmt::format("passed (threshold {:.2f})", t.gate.threshold);
+  }
+  return c;
+}
+
+std::string GateNote(const validation::CaseResult& t) {
+  if (!t.gate.known_failure.empty()) return " (known failure: " + t.gate.known_failure + ")";
+  return t.gate.enabled ? "" : " (not gated)";
+}
+
 }  // namespace biofid::reports

@@ -29,4 +29,14 @@ std::string Sparkline(const std::vector<TrendPoint>& points);
 // The score change from the previous scored point to the last one, when both have a score.
 std::optional<double> LastChange(const std::vector<TrendPoint>& points);
 
+// A test's status as the report, the gate table and JUnit name it: "passed", "failed", "known
+// failure" (the gate policy lists it, with its reason), "known failure passes" (flagged: take it
+// off the list), "not rated", "errored", "not run". "passed" never stands beside a poor grade
+// unless the policy says so: such a pass reads "passed (own threshold 0.50)".
+std::string StatusText(const validation::CaseResult& t);
+// The same as a CSS class: passed, failed, known_failure, known_failure_passes, not_rated, ...
+std::string StatusClass(const validation::CaseResult& t);
+// What follows a test's threshold: " (known failure: reason)", " (not gated)" or "".
+std::string GateNote(const validation::CaseResult& t);
+
 }  // namespace biofid::reports

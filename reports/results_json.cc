@@ -79,6 +79,8 @@ json CorridorJson(const validation::CorridorResult& c) {
     for (const auto& s : c.specimens->curves) built_from.push_back(CurveJson(s, "specimen"));
   }
   j["built_from"] = built_from;
+  // what was done to the published curves before rating (added within version 1)
+  j["transformations"] = c.transformations;
   return j;
 }
 
@@ -101,6 +103,11 @@ json RatingJson(const validation::RatingOutcome& o) {
     j["parameters_hash"] = r.parameters_hash;
     j["summary"] = r.summary;
     j["warnings"] = r.warnings;
+  }
+  if (o.rated) {  // the span of the response that was rated (added within version 1)
+    j["window"] = {{"start_s", Finite(o.rated->start, "window start")},
+                   {"end_s", Finite(o.rated->end, "window end")},
+                   {"rule", o.rated->rule}};
   }
   return j;
 }
@@ -179,10 +186,16 @@ json CaseJson(const CaseResult& c) {
             {"setup", c.setup},
             {"model", {{"part", c.model_part}, {"state", c.model_state}}},
             {"notes", c.notes},
-            {"gate", {{"threshold", c.gate.threshold}, {"enabled", c.gate.enabled}}},
+            {"gate",
+             {{"threshold", c.gate.threshold},
+              {"enabled", c.gate.enabled},
+              // added within version 1: the policy's reason, and a known failure's
+              {"threshold_reason", c.gate.threshold_reason},
+              {"known_failure", c.gate.known_failure}}},
             {"status", validation::StatusName(c.status)},
             {"error", c.error},
             {"processing", processing},
+            {"time_origin", c.time_origin},
             {"channels", channels},
             {"corridors", corridors},
             {"ratings", ratings},

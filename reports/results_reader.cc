@@ -363,7 +363,10 @@ validation::CorridorResult CorridorFrom(od::value& v, const Where& w) {
               {"peak", [&](od::value& x, const Where& at) { peak = PeakFrom(x, at); }, false},
               // added within version 1: absent means a band as published
               Str("construction", &c.construction, false),
-              Curves("built_from", &built_from, false)});
+              Curves("built_from", &built_from, false),
+              {"transformations",
+               [&](od::value& x, const Where& at) { c.transformations = Strings(x, at); },
+               false}});
   if (!built_from.empty()) {
     corridors::SpecimenSet set{.curves = {}, .time_history = c.x == "time"};
     for (auto& k : built_from) set.curves.push_back(std::move(k.curve));
@@ -419,56 +422,68 @@ validation::RatingOutcome RatingFrom(od::value& v, const Where& w) {
   std::optional<double> score;
   bool has_subscores = false, has_parameters = false, has_hash = false, has_summary = false,
        has_warnings = false;
-  ReadObject(v,
-             w,
-             {Str("method", &o.spec.method),
-              Str("corridor", &o.spec.corridor),
-              Num("weight", &o.spec.weight),
-              {"options",
-               [&](od::value& x, const Where& at) {
-                 ForEachMember(x, at, [&](std::string_view key, od::value& y, const Where& yat) {
-                   o.spec.options[std::string(key)] = String(y, yat);
-                 });
-               }},
-              Flag("rated", &rated),
-              Str("not_rated", &o.not_rated),
-              // the rest only where it was rated
-              {"score", [&](od::value& x, const Where& at) { score = Number(x, at); }, false},
-              {"grade", [](od::value& x, const Where& at) { String(x, at); }, false},
-              {"subscores",
-               [&](od::value& x, const Where& at) {
-                 has_subscores = true;
-                 ForEachElement(x, at, [&](od::value& s, const Where& sat) {
-                   validation::SubScore sub;
-                   ReadObject(s, sat, {Str("name", &sub.name), Num("value", &sub.value)});
-                   r.subscores.push_back(std::move(sub));
-                 });
-               },
-               false},
-              {"parameters",
-               [&](od::value& x, const Where& at) {
-                 r.parameters = String(x, at);
-                 has_parameters = true;
-               },
-               false},
-              {"parameters_hash",
-               [&](od::value& x, const Where& at) {
-                 r.parameters_hash = String(x, at);
-                 has_hash = true;
-               },
-               false},
-              {"summary",
-               [&](od::value& x, const Where& at) {
-                 r.summary = String(x, at);
-                 has_summary = true;
-               },
-               false},
-              {"warnings",
-               [&](od::value& x, const Where& at) {
-                 r.warnings = Strings(x, at);
-                 has_warnings = true;
-               },
-               false}});
+  ReadObject(
+      v,
+      w,
+      {Str("method", &o.spec.method),
+       Str("corridor", &o.spec.corridor),
+       Num("weight", &o.spec.weight),
+       {"options",
+        [&](od::value& x, const Where& at) {
+          ForEachMember(x, at, [&](std::string_view key, od::value& y, const Where& yat) {
+            o.spec.options[std::string(key)] = String(y, yat);
+          });
+        }},
+       Flag("rated", &rated),
+       Str("not_rated", &o.not_rated),
+       // added within version 1: absent in older files
+       {"window",
+        [&](od::value& x, const Where& at) {
+          validation::RatedSpan span;
+          ReadObject(
+              x,
+              at,
+              {Num("start_s", &span.start), Num("end_s", &span.end), Str("rule", &span.rule)});
+          o.rated = span;
+        },
+        false},
+       // the rest only where it was rated
+       {"score", [&](od::value& x, const Where& at) { score = Number(x, at); }, false},
+       {"grade", [](od::value& x, const Where& at) { String(x, at); }, false},
+       {"subscores",
+        [&](od::value& x, const Where& at) {
+          has_subscores = true;
+          ForEachElement(x, at, [&](od::value& s, const Where& sat) {
+            validation::SubScore sub;
+            ReadObject(s, sat, {Str("name", &sub.name), Num("value", &sub.value)});
+            r.subscores.push_back(std::move(sub));
+          });
+        },
+        false},
+       {"parameters",
+        [&](od::value& x, const Where& at) {
+          r.parameters = String(x, at);
+          has_parameters = true;
+        },
+        false},
+       {"parameters_hash",
+        [&](od::value& x, const Where& at) {
+          r.parameters_hash = String(x, at);
+          has_hash = true;
+        },
+        false},
+       {"summary",
+        [&](od::value& x, const Where& at) {
+          r.summary = String(x, at);
+          has_summary = true;
+        },
+        false},
+       {"warnings",
+        [&](od::value& x, const Where& at) {
+          r.warnings = Strings(x, at);
+          has_warnings = true;
+        },
+        false}});
   if (!rated) return o;
   const std::pair<const char*, bool> needed[] = {{"score", score.has_value()},
                                                  {"subscores", has_subscores},
@@ -581,8 +596,13 @@ CaseResult CaseFrom(od::value& v, const Where& w) {
        Str("notes", &c.notes),
        {"gate",
         [&](od::value& x, const Where& at) {
-          ReadObject(
-              x, at, {Num("threshold", &c.gate.threshold), Flag("enabled", &c.gate.enabled)});
+          ReadObject(x,
+                     at,
+                     {Num("threshold", &c.gate.threshold),
+                      Flag("enabled", &c.gate.enabled),
+                      // added within version 1: absent in older files
+                      Str("threshold_reason", &c.gate.threshold_reason, false),
+                      Str("known_failure", &c.gate.known_failure, false)});
         }},
        {"status",
         [&](od::value& x, const Where& at) {
@@ -592,6 +612,7 @@ CaseResult CaseFrom(od::value& v, const Where& w) {
        NumOrNull("score", &c.score),
        {"grade", [](od::value& x, const Where& at) { String(x, at); }},
        Str("error", &c.error),
+       Str("time_origin", &c.time_origin, false),  // added within version 1
        List("processing",
             &c.processing,
             [](od::value& x, const Where& at) {

@@ -20,6 +20,9 @@ TEST_CASE("every catalog test's channels come out of both chains identical") {
   for (const auto& t : catalog.tests) {
     const auto& e = t.experiment;
     if (!e || t.spec.processing.cfc) continue;  // calibration refuses CFC (problem binder)
+    // the runner moves t = 0 to the onset after processing; calibration takes only peaks of
+    // such tests (problem binder), which do not depend on t = 0
+    if (t.time_origin) continue;
     const auto p = t.body_model->parameters.MakeDefaults();
     const validation::CaseResult r = runner.RunCase(t, p);
     if (r.status == validation::CaseStatus::kErrored) continue;

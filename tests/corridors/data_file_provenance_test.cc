@@ -86,8 +86,11 @@ TEST_CASE("a repository, a supplement or a digitisation is a source, without cop
 TEST_CASE("a time that runs backwards is sorted by the sidecar, the numbers stay as stored") {
   const testing::TestDir dir("data_file_sort");
   const std::string csv = "a;a\n2;20\n1;10\n0;0\n";
-  const fs::path f = Write(dir, "backwards", csv, Sidecar("{by: t, page: p}",
-                                                          std::string(kPairs) + "  sort_by_x: true\n"));
+  const fs::path f =
+      Write(dir,
+            "backwards",
+            csv,
+            Sidecar("{by: t, page: p}", std::string(kPairs) + "  sort_by_x: true\n"));
   const DataFile d = LoadDataFile(f);
   const Curve c = d.ReadCurve("a", Dimension::Time(), Dimension::Force());
   CHECK(c.x == std::vector<double>{0, 1e-3, 2e-3});
@@ -119,13 +122,16 @@ TEST_CASE("columns in their own units, and mean and SD from two joined files") {
   CHECK_THAT(u.ReadCurve("D", Dimension::Time(), Dimension::Length()).y.back(),
              Catch::Matchers::WithinRel(0.005, 1e-12));
   // mean in one file, SD (in N) in another: lower and upper built on load
-  Write(dir, "sd", "sd;sd\n0;100\n2;300\n", Sidecar("{by: t, page: p}",
-                                                   "  delimiter: \";\"\n  x_unit: ms\n  y_unit: N\n"));
-  const fs::path mean = Write(dir,
-                              "mean",
-                              "mean;mean\n0;1\n1;2\n2;3\n",
-                              Sidecar("{by: t, page: p}",
-                                      std::string(kPairs) + "  join: [sd.csv]\n  curves:\n"
+  Write(dir,
+        "sd",
+        "sd;sd\n0;100\n2;300\n",
+        Sidecar("{by: t, page: p}", "  delimiter: \";\"\n  x_unit: ms\n  y_unit: N\n"));
+  const fs::path mean =
+      Write(dir,
+            "mean",
+            "mean;mean\n0;1\n1;2\n2;3\n",
+            Sidecar("{by: t, page: p}",
+                    std::string(kPairs) + "  join: [sd.csv]\n  curves:\n"
                                           "    - {name: upper, mean: mean, sd: sd, k_sd: 1}\n"
                                           "    - {name: lower, mean: mean, sd: sd, k_sd: -1}\n"));
   const DataFile m = LoadDataFile(mean);
@@ -137,24 +143,31 @@ TEST_CASE("columns in their own units, and mean and SD from two joined files") {
     return t.find("joined from sd.csv") != std::string::npos;
   }));
   // an SD curve of another unit dimension is named at its sidecar line
-  Write(dir, "sd_bad", "sd;sd\n0;1\n2;3\n", Sidecar("{by: t, page: p}",
-                                                   "  delimiter: \";\"\n  x_unit: ms\n  y_unit: mm\n"));
-  const std::string e = LoadError(Write(dir,
-                                        "mean_bad",
-                                        "mean;mean\n0;1\n2;3\n",
-                                        Sidecar("{by: t, page: p}",
-                                                std::string(kPairs) + "  join: [sd_bad.csv]\n"
-                                                    "  curves:\n"
-                                                    "    - {name: up, mean: mean, sd: sd, k_sd: 1}\n")));
+  Write(dir,
+        "sd_bad",
+        "sd;sd\n0;1\n2;3\n",
+        Sidecar("{by: t, page: p}", "  delimiter: \";\"\n  x_unit: ms\n  y_unit: mm\n"));
+  const std::string e = LoadError(
+      Write(dir,
+            "mean_bad",
+            "mean;mean\n0;1\n2;3\n",
+            Sidecar("{by: t, page: p}",
+                    std::string(kPairs) + "  join: [sd_bad.csv]\n"
+                                          "  curves:\n"
+                                          "    - {name: up, mean: mean, sd: sd, k_sd: 1}\n")));
   CHECK_THAT(e, Contains("mean_bad.csv.provenance.yaml:") && Contains("curves[0].sd"));
 }
 
 TEST_CASE("an unknown unit in a sidecar is one message at its line") {
   const testing::TestDir dir("data_file_unit_line");
   const std::string e = LoadError(
-      Write(dir, "unit", "a;a;b;b\n0;0;0;0\n1;1;1;1\n",
+      Write(dir,
+            "unit",
+            "a;a;b;b\n0;0;0;0\n1;1;1;1\n",
             Sidecar("{by: t, page: p}", "  delimiter: \";\"\n  x_unit: ms\n  y_unit: kNN\n")));
-  CHECK_THAT(e, Contains("unit.csv.provenance.yaml:7:11: format.y_unit = \"kNN\"") && Contains("format.y_unit"));
+  CHECK_THAT(e,
+             Contains("unit.csv.provenance.yaml:7:11: format.y_unit = \"kNN\"") &&
+                 Contains("format.y_unit"));
   // the unit of both curves is wrong once: one message
   CHECK(std::count(e.begin(), e.end(), '\n') == 0);
 }

@@ -158,5 +158,32 @@ TEST_CASE("an allowed drop outside [0, 1] is bad input") {
   CHECK_THROWS_WITH(EvaluateGate(run, {.max_drop = 1.5}), Contains("--max-drop = \"1.5\""));
 }
 
+TEST_CASE("a known failure does not fail the gate, shows as known, and fails it once it passes") {
+  RunResult run = CleanRun();
+  RunResult failing = testing::MakeSampleRun();
+  for (auto& t : failing.tests) {
+    if (t.id == "sample_xy_specimens_000") {
+      t.gate.enabled = false;
+      t.gate.known_failure = "quasi-static bone model, dynamic test";
+      run.tests.push_back(t);
+    }
+  }
+  const GateVerdict v = EvaluateGate(run);
+  CHECK(v.passed);
+  const GateLine& known = LineOf(v, "sample_xy_specimens_000");
+  CHECK(known.ok);
+  CHECK(known.known_failure);
+  CHECK(known.status == "known failure");
+  CHECK_THAT(known.reason, Contains("known failure: quasi-static bone model, dynamic test"));
+  CHECK_THAT(FormatGateTable(v), Contains("known"));
+  // the model now passes it: the list is out of date, the gate says so
+  run.tests.back().status = CaseStatus::kPassed;
+  run.tests.back().score = 0.9;
+  const GateVerdict now = EvaluateGate(run);
+  CHECK_FALSE(now.passed);
+  CHECK_THAT(LineOf(now, "sample_xy_specimens_000").reason,
+             Contains("a known failure passes now") && Contains("known-failure list"));
+}
+
 }  // namespace
 }  // namespace biofid::reports

@@ -103,5 +103,28 @@ TEST_CASE("text from the results is escaped, and test ids with dots keep one cla
   CHECK_THAT(xml, Contains("<property name=\"test_id\" value=\"lebarbe2012_hub_4.3ms\"/>"));
 }
 
+TEST_CASE("a known failure is skipped with its reason, one that passes is a failure") {
+  RunResult run = testing::MakeSampleRun();
+  validation::CaseResult* t = nullptr;
+  for (auto& c : run.tests) {
+    if (c.id == "sample_xy_specimens_000") t = &c;
+  }
+  REQUIRE(t != nullptr);
+  t->gate.enabled = false;
+  t->gate.known_failure = "pelvis not calibrated";
+  const std::string classname = "biofid." + t->body_region + "." + t->id;
+  const std::string channel = ReportedChannels(*t).front();
+  std::string c = CaseXml(RenderJUnitXml(run), classname, channel);
+  REQUIRE_FALSE(c.empty());
+  CHECK_THAT(c, Contains("<skipped message=\"known failure (test score 0.380 &lt; threshold "));
+  CHECK_THAT(c, Contains("pelvis not calibrated"));
+  CHECK(c.find("<failure") == std::string::npos);
+  CHECK_THAT(c, Contains("<property name=\"known_failure\" value=\"pelvis not calibrated\"/>"));
+  t->status = validation::CaseStatus::kPassed;
+  t->score = 0.9;
+  c = CaseXml(RenderJUnitXml(run), classname, channel);
+  CHECK_THAT(c, Contains("<failure type=\"known_failure_passes\""));
+}
+
 }  // namespace
 }  // namespace biofid::reports

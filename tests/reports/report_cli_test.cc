@@ -69,10 +69,9 @@ TEST_CASE("run records the history, report shows trends, gate compares with the 
 
 TEST_CASE("the gate fails a drop against a baseline file and says what moved") {
   const fs::path dir = FreshDir("drop");
-  // a stiffer damper (5 instead of 2.5 lb*s/in) makes Kroell drop by ~0.07, still above its
-  // threshold
+  // a stiffer damper (5.5 lb*s/in) makes Kroell drop by ~0.1, still above its threshold
   REQUIRE(RunBiofid("run --quiet --only 'kroell*' --out " + Q(dir / "base")).exit_code == 0);
-  REQUIRE(RunBiofid("run --quiet --only 'kroell*' --set 'thorax/damping=5 lb*s/in' --out " +
+  REQUIRE(RunBiofid("run --quiet --only 'kroell*' --set 'thorax/damping=5.5 lb*s/in' --out " +
                     Q(dir / "now"))
               .exit_code == 0);
   const auto base = reports::ReadResults(dir / "base" / "results.json");

@@ -115,7 +115,9 @@ std::unique_ptr<Experiment> MakeBending(
   options.output_interval = options.step;
   options.duration = options.step * std::ceil(run.max_deflection / kDeflectionStep - 1e-9);
   const double force_factor = run.kind == "four_point_bending" ? 2.0 : 1.0;
-  return std::make_unique<Bending>(std::move(part), options, force_factor);
+  auto experiment = std::make_unique<Bending>(std::move(part), options, force_factor);
+  experiment->Prescribe({"deflection"});  // displacement-controlled at the rate
+  return experiment;
 }
 
 }  // namespace

@@ -38,6 +38,9 @@ class Experiment {
   virtual ~Experiment() = default;
   // The channels the simulation outputs.
   virtual std::vector<OutputChannel> channels() const = 0;
+  // The channels whose values the setup drives (a deflection-controlled test's deflection):
+  // the runner refuses to score them (validation/runner/rate.h).
+  virtual std::vector<std::string> prescribed_channels() const { return {}; }
   // `p`: the body model's parameter values (its table's order).
   virtual solver::SimulationStatus Simulate(const solver::Parameters<double>& p,
                                             solver::Trace<double>* trace) const = 0;

@@ -56,7 +56,9 @@ std::unique_ptr<Experiment> MakeIndentation(const IndentationSetup& s,
   solver::SimulateOptions options = m.simulation;
   options.duration = s.depth / s.rate;
   options.output_interval = OutputInterval(options.duration, options.step, kSamples);
-  return std::make_unique<SimulatedPart>(std::move(part), options);
+  auto experiment = std::make_unique<SimulatedPart>(std::move(part), options);
+  experiment->Prescribe({"indentation"});  // the indenter is driven at the rate to the depth
+  return experiment;
 }
 
 }  // namespace biofid::validation

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -25,6 +27,9 @@ class PartExperiment : public Experiment {
   PartExperiment(std::unique_ptr<PartModel> part, solver::SimulateOptions options)
       : part_(std::move(part)), options_(options) {}
   std::vector<OutputChannel> channels() const override { return part_->Outputs(); }
+  std::vector<std::string> prescribed_channels() const override { return prescribed_; }
+  // The outputs the setup drives (see Experiment::prescribed_channels).
+  void Prescribe(std::vector<std::string> channels) { prescribed_ = std::move(channels); }
   solver::SimulationStatus Simulate(const solver::Parameters<double>& p,
                                     solver::Trace<double>* trace) const override {
     return static_cast<const Derived*>(this)->Run(p, trace);
@@ -46,6 +51,7 @@ class PartExperiment : public Experiment {
 
   std::unique_ptr<PartModel> part_;
   solver::SimulateOptions options_;
+  std::vector<std::string> prescribed_;
 };
 
 // A setup that needs nothing after the simulation: the part's outputs are the test's channels.

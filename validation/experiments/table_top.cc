@@ -82,7 +82,9 @@ std::unique_ptr<Experiment> MakeTableTop(const TableTopSetup& s,
   if (!ok) return nullptr;
   solver::SimulateOptions options = m.simulation;
   options.duration = kMaxTravel * s.max_deflection / s.rate;
-  return std::make_unique<TableTop>(std::move(part), options, s.max_deflection);
+  auto experiment = std::make_unique<TableTop>(std::move(part), options, s.max_deflection);
+  experiment->Prescribe({"chest_deflection"});  // the loading is driven to max_deflection
+  return experiment;
 }
 
 }  // namespace biofid::validation

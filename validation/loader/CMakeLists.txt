@@ -3,6 +3,8 @@
 biofid_library(biofid_loader
   SOURCES
     catalog.cc
+    corridor_preparation.cc
+    gate_policy.cc
     test_case.cc
-  DEPENDS biofid_experiments biofid_ratings biofid_injury biofid_corridors biofid_solver
+  DEPENDS biofid_experiments biofid_ratings biofid_processing biofid_injury biofid_corridors biofid_solver
           biofid_core)

@@ -10,6 +10,9 @@
 #include "core/yaml_locator.h"
 #include "validation/experiments/experiment.h"
 #include "validation/injury/criteria.h"
+#include "validation/loader/corridor_preparation.h"
+#include "validation/processing/rating_window.h"
+#include "validation/processing/time_origin.h"
 #include "validation/ratings/rate.h"
 #include "validation/ratings/rating_method.h"
 
@@ -95,7 +98,10 @@ class TestCaseChecker {
     if (!t->experiment) return;
     CheckChannels(s, t->experiment->channels());
     for (size_t i = 0; i < s.corridors.size(); ++i) t->corridors.push_back(LoadCorridor(s, i));
-    CheckRatings(s, t->corridors);
+    t->time_origin = ResolveTimeOrigin(s);
+    PrepareCorridors(s, t);
+    CheckWindow(s, s.processing.window, {"processing", "window"}, "processing.window");
+    CheckRatings(s, t->corridors, t->experiment->prescribed_channels());
     CheckInjury(s);
   }
 
@@ -252,30 +258,155 @@ class TestCaseChecker {
                       path_text);
       return out;
     }
+    if (c.xy_part && (time_axis || c.kind == "peak")) {
+      diag_->Add(at_.At({"corridors", Index(i), "xy_part"},
+                        key + ".xy_part",
+                        *c.xy_part,
+                        "applies to x-y corridors only"));
+    }
     try {
       const corridors::DataFile data = corridors::LoadDataFile(path);
       out.data_file = path.string();
       out.provenance = data.provenance;
       out.corridor = BuildCorridor(c, data, *x_dim, *y_dim);
-      if (c.construct) Construct(*c.construct, &out);
     } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) diag_->Add(d);
-      diag_->Add(at_.At({"corridors", Index(i), c.file ? "file" : "missing_data"},
-                        key + ".file",
-                        path_text,
-                        "the corridor data cannot be used (see the messages above)"));
+      // the data file's own messages, once: nothing that follows from them is reported
+      for (const auto& d : e.diagnostics()) {
+        const bool about_file = d.file == path.string() && d.line == 0 && d.key.empty();
+        if (about_file) {  // the file itself (missing, no sidecar): at the test's line naming it
+          diag_->Add(at_.At({"corridors", Index(i), c.file ? "file" : "missing_data"},
+                            key + ".file",
+                            path_text,
+                            fmt::format("{}: {}", d.file, d.rule),
+                            d.fix));
+        } else {
+          diag_->Add(d.file.empty() || d.file == path.string() ? CurveProblem(d, c, i) : d);
+        }
+      }
+      out.failed = true;
     }
     return out;
   }
 
-  // Replaces a specimen set by the band built from it, keeping the specimens for the report.
-  static void Construct(const corridors::ConstructionOptions& options, LoadedCorridor* out) {
-    auto set = std::get<corridors::SpecimenSet>(out->corridor->shape);
-    const corridors::ConstructedBand built = corridors::BuildCorridor(set, options);
-    std::visit([&](const auto& band) { out->corridor->shape = band; }, built.band);
-    out->kind = std::holds_alternative<corridors::XyBand>(built.band) ? "xy_band" : "time_band";
-    out->construction = built.record.Describe();
-    out->specimens = std::move(set);
+  // A data file's complaint about a curve the test names (an unknown curve, a unit of another
+  // dimension) at the test's line that names it.
+  Diagnostic CurveProblem(const Diagnostic& d, const CorridorSpec& c, size_t i) {
+    if (d.line != 0) return d;
+    for (const auto& [key, name] :
+         std::initializer_list<std::pair<const char*, const std::optional<std::string>*>>{
+             {"lower", &c.lower}, {"upper", &c.upper}, {"mean", &c.mean}}) {
+      if (*name && d.value == **name) {
+        Diagnostic located = at_.At({"corridors", Index(i), key},
+                                    fmt::format("corridors[{}].{}", i, key),
+                                    d.value,
+                                    fmt::format("{}: {}", d.file, d.rule),
+                                    d.fix);
+        return located;
+      }
+    }
+    if (c.specimens) {
+      for (size_t k = 0; k < c.specimens->size(); ++k) {
+        if (d.value == (*c.specimens)[k]) {
+          return at_.At({"corridors", Index(i), "specimens"},
+                        fmt::format("corridors[{}].specimens[{}]", i, k),
+                        d.value,
+                        fmt::format("{}: {}", d.file, d.rule),
+                        d.fix);
+        }
+      }
+    }
+    return d;
+  }
+
+  // processing.time_origin with its threshold in the channel's units, or nothing.
+  std::optional<TimeOriginRule> ResolveTimeOrigin(const TestCase& s) {
+    if (!s.processing.time_origin) return std::nullopt;
+    const TimeOrigin& o = *s.processing.time_origin;
+    const auto dim = AxisDimension(s, o.channel);
+    if (!dim || o.channel == "time") {
+      diag_->Add(at_.At({"processing", "time_origin", "channel"},
+                        "processing.time_origin.channel",
+                        o.channel,
+                        "is not a channel of the test"));
+      return std::nullopt;
+    }
+    const Quantity q = ParseQuantity(o.threshold, *dim);
+    if (!q.ok() || !(q.si > 0)) {
+      diag_->Add(at_.At({"processing", "time_origin", "threshold"},
+                        "processing.time_origin.threshold",
+                        o.threshold,
+                        q.ok() ? "must be > 0" : q.error));
+      return std::nullopt;
+    }
+    return TimeOriginRule{
+        .channel = o.channel, .threshold = q.si, .text = DescribeOrigin(o.channel, o.threshold)};
+  }
+
+  // The time origin on the corridors' curves, then the bands built from specimens and the x-y
+  // parts (corridor_preparation.h: the same steps `biofid score` takes).
+  void PrepareCorridors(const TestCase& s, LoadedTestCase* t) {
+    std::vector<CorridorOnChannel> on_channels;
+    for (size_t i = 0; i < s.corridors.size() && i < t->corridors.size(); ++i)
+      on_channels.push_back({.y = s.corridors[i].y, .corridor = &t->corridors[i]});
+    if (t->time_origin) {
+      Diagnostics origin_diag;
+      ShiftCorridorsToOrigin(*t->time_origin, on_channels, &origin_diag);
+      for (const auto& d : origin_diag.items()) {
+        diag_->Add(at_.At({"processing", "time_origin"},
+                          "processing.time_origin",
+                          d.key,
+                          fmt::format("{}: {}", d.file, d.rule),
+                          d.fix));
+      }
+    }
+    for (size_t i = 0; i < s.corridors.size() && i < t->corridors.size(); ++i) {
+      const CorridorSpec& c = s.corridors[i];
+      LoadedCorridor& out = t->corridors[i];
+      if (!out.corridor) continue;
+      try {
+        if (c.construct && std::holds_alternative<corridors::SpecimenSet>(out.corridor->shape))
+          ConstructBand(*c.construct, &out);
+        if (c.xy_part) SetXyPart(*c.xy_part, &out);
+      } catch (const InputError& e) {
+        // a construction option or specimen it refuses: at the test's `construct:` line
+        for (const auto& d : e.diagnostics()) {
+          diag_->Add(d.line != 0 ? d
+                                 : at_.At({"corridors", Index(i), "construct"},
+                                          fmt::format("corridors[{}].construct{}",
+                                                      i,
+                                                      d.key.empty() ? "" : "." + d.key),
+                                          d.value,
+                                          d.file.empty() ? d.rule : d.file + ": " + d.rule,
+                                          d.fix));
+        }
+        out.corridor.reset();
+        out.failed = true;
+      }
+    }
+  }
+
+  // A rating window's bounds are keywords or times; response_failure needs `fractured`.
+  void CheckWindow(const TestCase& s,
+                   const std::optional<RatingWindow>& w,
+                   std::vector<std::string> where,
+                   const std::string& key) {
+    if (!w) return;
+    for (const auto& [bound, is_end] : {std::pair{&w->start, false}, std::pair{&w->end, true}}) {
+      if (!*bound) continue;
+      std::vector<std::string> path = where;
+      path.push_back(is_end ? "end" : "start");
+      const std::string k = key + (is_end ? ".end" : ".start");
+      std::string error;
+      if (!ParseWindowBound(**bound, is_end, &error)) {
+        diag_->Add(at_.At(path, k, **bound, error));
+      } else if (**bound == "response_failure" && !AxisDimension(s, "fractured")) {
+        diag_->Add(at_.At(path,
+                          k,
+                          **bound,
+                          "the test records no `fractured` channel to find the failure in",
+                          "add the part's `fractured` output to the test's channels"));
+      }
+    }
   }
 
   void LoadPeak(const CorridorSpec& c,
@@ -316,9 +447,13 @@ class TestCaseChecker {
         .id = c.id, .x_dimension = Dimension::Time(), .y_dimension = y_dim, .shape = peak};
   }
 
-  void CheckRatings(const TestCase& s, const std::vector<LoadedCorridor>& loaded) {
+  void CheckRatings(const TestCase& s,
+                    const std::vector<LoadedCorridor>& loaded,
+                    const std::vector<std::string>& prescribed) {
     for (size_t i = 0; i < s.ratings.size(); ++i) {
       const RatingSpec& r = s.ratings[i];
+      CheckWindow(
+          s, r.window, {"ratings", Index(i), "window"}, fmt::format("ratings[{}].window", i));
       const auto c = std::find_if(s.corridors.begin(),
                                   s.corridors.end(),
                                   [&](const CorridorSpec& k) { return k.id == r.corridor; });
@@ -335,21 +470,58 @@ class TestCaseChecker {
                                         : fmt::format("did you mean '{}'?", guess)));
         continue;
       }
-      std::string kind = c->kind;
+      // the kind as rated: what `construct:` builds, even where the data is missing
+      std::string kind = c->construct ? (c->x == "time" ? "time_band" : "xy_band") : c->kind;
+      const LoadedCorridor* rated = nullptr;
       for (const auto& l : loaded) {
-        if (l.id == c->id) kind = l.kind;
+        if (l.id == c->id) {
+          if (l.corridor) kind = l.kind;
+          rated = &l;
+        }
       }
+      if (rated != nullptr && rated->failed) continue;  // its data's messages say what is wrong
       Diagnostics rating_diag;
       const RatingMethod* method = FindRatingMethod(r.method);  // the schema's enum checks it
       if (method != nullptr && !method->Accepts(ShapeOfKind(kind, c->x == "time"))) {
+        std::string fix = "see docs/ratings.md for the shapes each method rates";
+        if (kind == "specimens" && c->x != "time") {
+          fix = "give the specimen corridor `construct: {method: arcgen}` to build a band";
+        } else if (r.method == "iso18571" && c->x != "time") {
+          fix =
+              "ISO/TS 18571 rates time histories against one reference curve; for an x-y "
+              "corridor use iso18571_band (biofid's band variant, not ISO/TS 18571)";
+        }
         rating_diag.Add(
             {.key = "method",
              .value = r.method,
              .rule = fmt::format(
                  "cannot rate corridors of kind '{}'{}", kind, c->x == "time" ? "" : " (x-y)"),
-             .fix = kind == "specimens"
-                        ? "give the specimen corridor `construct: {method: arcgen}` to build a band"
-                        : "see docs/ratings.md for the shapes each method rates"});
+             .fix = fix});
+      }
+      if (c->x == "time" &&
+          std::find(prescribed.begin(), prescribed.end(), c->y) != prescribed.end()) {
+        rating_diag.Add({.key = "corridor",
+                         .value = r.corridor,
+                         .rule = fmt::format("rates '{}', which the setup prescribes: the score "
+                                             "would be of the input, not of the model",
+                                             c->y),
+                         .fix = "rate a response of the model (e.g. its force) instead"});
+      }
+      const auto midline = r.options.find("reference");
+      const auto* band = rated && rated->corridor
+                             ? std::get_if<corridors::TimeBand>(&rated->corridor->shape)
+                             : nullptr;
+      if (r.method == "iso18571" && kind == "time_band" &&
+          ((band != nullptr && !band->mean) || (band == nullptr && !c->mean && !c->construct)) &&
+          (midline == r.options.end() || midline->second != "midline")) {
+        rating_diag.Add({.key = "method",
+                         .value = r.method,
+                         .rule = fmt::format("corridor '{}' has no mean curve, and ISO/TS 18571 "
+                                             "rates against one reference curve, not a band",
+                                             c->id),
+                         .fix = "give the corridor its published `mean:`; or use iso18571_band "
+                                "(biofid's band variant, not ISO/TS 18571); or set `options: "
+                                "{reference: midline}` to rate against (lower + upper) / 2"});
       }
       CheckRatingOptions(r.method, r.options, "", &rating_diag);
       for (const auto& d : rating_diag.items()) {
@@ -408,6 +580,47 @@ class TestCaseChecker {
 
 }  // namespace
 
+namespace {
+
+// Every known failure names a test of the catalog, once.
+void CheckGatePolicy(const Catalog& catalog, Diagnostics* diag) {
+  const GatePolicy& p = catalog.gate_policy;
+  if (p.file.empty()) return;
+  Diagnostics d;
+  const YAML::Node root = LoadYamlFile(p.file, &d);
+  const YamlLocator at(root, p.file);
+  std::vector<std::string> known;
+  std::set<std::string> ids;  // every test's, also of files with errors of their own
+  for (const auto& t : catalog.tests) {
+    known.push_back(t.spec.id);
+    ids.insert(t.spec.id);
+  }
+  std::map<std::string, size_t> seen;
+  for (size_t i = 0; i < p.known_failures.size(); ++i) {
+    const std::string& test = p.known_failures[i].test;
+    const std::vector<std::string> where = {"known_failures", YamlIndex(i), "test"};
+    const std::string key = fmt::format("known_failures[{}].test", i);
+    if (!ids.count(test)) {
+      const std::string guess = DidYouMean(test, known);
+      diag->Add(at.At(where,
+                      key,
+                      test,
+                      "no test of the catalog has this id",
+                      guess.empty() ? "" : fmt::format("did you mean '{}'?", guess)));
+    } else if (const auto it = seen.find(test); it != seen.end()) {
+      diag->Add(at.At(
+          where, key, test, fmt::format("is listed twice (also known_failures[{}])", it->second)));
+    }
+    seen.emplace(test, i);
+  }
+}
+
+}  // namespace
+
+Gate Catalog::GateOf(const LoadedTestCase& test) const {
+  return ResolveGate(gate_policy, test.spec.id, test.spec.gate);
+}
+
 const LoadedCorridor* LoadedTestCase::FindCorridor(const std::string& id) const {
   for (const auto& c : corridors) {
     if (c.id == id) return &c;
@@ -430,8 +643,9 @@ std::vector<std::filesystem::path> CatalogFiles(const std::filesystem::path& cat
                      .rule = "the catalog folder does not exist",
                      .fix = "pass --catalog DIR"});
   }
+  const auto policy = GatePolicyPath(catalog_dir);
   for (const auto& e : std::filesystem::recursive_directory_iterator(catalog_dir)) {
-    if (e.is_regular_file() &&
+    if (e.is_regular_file() && e.path() != policy &&
         (e.path().extension() == ".yaml" || e.path().extension() == ".yml")) {
       files.push_back(e.path());
     }
@@ -468,6 +682,8 @@ Catalog LoadCatalog(const CatalogOptions& options) {
     diag.Merge(file_diag);
     catalog.tests.push_back(std::move(t));
   }
+  catalog.gate_policy = LoadGatePolicy(GatePolicyPath(dir), &diag);
+  CheckGatePolicy(catalog, &diag);
   diag.ThrowIfAny();
   std::sort(catalog.tests.begin(),
             catalog.tests.end(),

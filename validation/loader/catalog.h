@@ -37,11 +37,24 @@ struct LoadedCorridor {
   std::string unavailable;                          // why not, e.g. "no corridor data: supply ..."
   std::optional<corridors::Provenance> provenance;
   std::string data_file;  // resolved path of the data file
+  // what was done to the published curves before rating (time origin, the data file's declared
+  // transformations), one sentence each, for the report
+  std::vector<std::string> transformations;
+  bool failed = false;  // the data file could not be read (its diagnostics say why)
+};
+
+// A test's processing.time_origin, resolved: the threshold in SI.
+struct TimeOriginRule {
+  std::string channel;
+  double threshold = 0;  // SI of the channel's dimension
+  std::string text;      // "t = 0 where |force| first reaches 0.5 kN"
 };
 
 struct LoadedTestCase {
   TestCase spec;
   std::vector<LoadedCorridor> corridors;
+  std::optional<TimeOriginRule> time_origin;      // applied to the corridors on load, to responses
+                                                  // by the runner
   const solver::BodyModel* body_model = nullptr;  // owned by the Catalog
   // made once on load; lint, the runner and calibration simulate it (thread-safe)
   std::shared_ptr<const Experiment> experiment;
@@ -53,6 +66,10 @@ struct LoadedTestCase {
 struct Catalog {
   std::vector<LoadedTestCase> tests;  // sorted by id
   std::map<std::string, std::unique_ptr<solver::BodyModel>> body_models;
+  GatePolicy gate_policy;  // <catalog>/gate.yaml, or the default policy
+
+  // The gate of a test of this catalog under its policy.
+  Gate GateOf(const LoadedTestCase& test) const;
 };
 
 struct CatalogOptions {
@@ -61,7 +78,7 @@ struct CatalogOptions {
   std::filesystem::path data_root = DataDir();  // what data file paths are relative to
 };
 
-// All *.yaml files below the catalog folder, sorted.
+// All *.yaml files below the catalog folder, sorted, but its gate policy (gate.yaml).
 std::vector<std::filesystem::path> CatalogFiles(const std::filesystem::path& catalog_dir);
 
 Catalog LoadCatalog(const CatalogOptions& options);

@@ -82,6 +82,29 @@ void Interval::Serialize(A* a) {
 }
 
 template <class A>
+void RatingWindow::Serialize(A* a) {
+  a->Visit("start",
+           &start,
+           {.doc = "where the rated span starts: reference (default), response, or a time"});
+  a->Visit("end",
+           &end,
+           {.doc = "where it ends: reference (default), response, response_peak, "
+                   "response_failure, or a time"});
+}
+
+template <class A>
+void TimeOrigin::Serialize(A* a) {
+  a->Visit("channel",
+           &channel,
+           {.doc = "the channel whose onset is t = 0, in the model and the experiment alike",
+            .non_empty = true});
+  a->Visit("threshold",
+           &threshold,
+           {.doc = "the magnitude the channel first reaches at the onset, with its unit",
+            .non_empty = true});
+}
+
+template <class A>
 void Processing::Serialize(A* a) {
   a->Visit(
       "cfc", &cfc, {.doc = "SAE J211 channel frequency class of the filter (60, 180, 600, 1000)"});
@@ -98,7 +121,18 @@ void Processing::Serialize(A* a) {
       "sample_interval",
       &sample_interval,
       {.doc = "sample spacing of the common rating grid", .unit = Dimension::Time(), .gt = 0.0});
-  a->Visit("interval", &interval, {.doc = "evaluation interval; absent: the whole response"});
+  a->Visit(
+      "interval",
+      &interval,
+      {.doc = "evaluation interval of the model's response only (prefer window, which cuts the "
+              "experiment too); absent: the whole response"});
+  a->Visit("time_origin",
+           &time_origin,
+           {.doc = "t = 0 at the onset of a channel, in the model's response and every record"});
+  a->Visit("window",
+           &window,
+           {.doc = "the span every rating rates, for model and experiment alike; absent: the "
+                   "reference's span"});
 }
 
 template <class A>
@@ -142,6 +176,11 @@ void CorridorSpec::Serialize(A* a) {
   a->Visit("missing_data",
            &missing_data,
            {.doc = "for corridors that are not public: what the user must supply"});
+  a->Visit("xy_part",
+           &xy_part,
+           {.doc = "x-y corridors: the part of the response rated, loading (to its largest x) or "
+                   "loading_and_unloading; absent: derived from the band's forces",
+            .one_of = {"loading", "loading_and_unloading"}});
   a->Visit("description", &description, {.doc = "what the corridor is", .non_empty = true});
 }
 
@@ -151,6 +190,7 @@ void RatingSpec::Serialize(A* a) {
   a->Visit("corridor", &corridor, {.doc = "id of the corridor rated against", .non_empty = true});
   a->Visit("weight", &weight, {.doc = "weight in the test's score", .optional = true, .gt = 0.0});
   a->Visit("options", &options, {.doc = "method options (see docs/ratings.md)", .optional = true});
+  a->Visit("window", &window, {.doc = "the span this rating rates (overrides processing.window)"});
 }
 
 template <class A>
@@ -164,12 +204,6 @@ void InjurySpec::Serialize(A* a) {
   a->Visit("options",
            &options,
            {.doc = "criterion options (docs/injury-criteria.md)", .optional = true});
-}
-
-template <class A>
-void Gate::Serialize(A* a) {
-  a->Visit("threshold", &threshold, {.doc = "minimum score to pass", .ge = 0.0, .le = 1.0});
-  a->Visit("enabled", &enabled, {.doc = "false: reported but never gating", .optional = true});
 }
 
 template <class A>
@@ -190,7 +224,10 @@ void TestCase::Serialize(A* a) {
   a->Visit("injury_criteria",
            &injury_criteria,
            {.doc = "injury criteria computed from the response", .optional = true});
-  a->Visit("gate", &gate, {.doc = "CI gate threshold"});
+  a->Visit("gate",
+           &gate,
+           {.doc = "this test's own gate threshold, with the reason it departs from the catalog's "
+                   "policy (validation/catalog/gate.yaml); absent: the policy's"});
   a->Visit("notes", &notes, {.doc = "caveats a reader must know", .optional = true});
 }
 

@@ -15,6 +15,7 @@
 #include "solver/body_model.h"
 #include "validation/experiments/experiment.h"
 #include "validation/experiments/setup.h"
+#include "validation/loader/gate_policy.h"
 
 namespace biofid::validation {
 
@@ -71,12 +72,37 @@ struct Interval {
   void Serialize(A* a);
 };
 
+// The span of a rating, applied to the model's response and to the experiment alike
+// (validation/processing/rating_window.h). Each bound is a keyword or a time ("12 ms"):
+//   start: reference (default: where the reference starts), response, or a time;
+//   end:   reference (default), response, response_peak (the response's largest magnitude),
+//          response_failure (the test's `fractured` channel reaches 1; the reference's end when
+//          it never does), or a time.
+struct RatingWindow {
+  std::optional<std::string> start;
+  std::optional<std::string> end;
+  template <class A>
+  void Serialize(A* a);
+};
+
+// The test's time origin: t = 0 where `channel` first reaches `threshold` in magnitude, in the
+// model's response and in every experimental time history of the test (each specimen at its
+// own onset), e.g. contact onset in a record that starts before the impactor reaches the bone.
+struct TimeOrigin {
+  std::string channel;    // a channel of the test
+  std::string threshold;  // a quantity of the channel's dimension, e.g. "0.5 kN"
+  template <class A>
+  void Serialize(A* a);
+};
+
 struct Processing {
   std::optional<int> cfc;                 // SAE J211 channel frequency class: 60, 180, 600, 1000
   std::optional<std::string> padding;     // CFC padding policy (validation/processing/cfc_filter.h)
   std::optional<double> pad_duration;     // s
   std::optional<double> sample_interval;  // s, common grid for rating
   std::optional<Interval> interval;       // evaluation interval (absent: the whole response)
+  std::optional<TimeOrigin> time_origin;  // absent: t = 0 of the simulation and of the records
+  std::optional<RatingWindow> window;     // every rating's window (absent: the reference's span)
   template <class A>
   void Serialize(A* a);
 };
@@ -114,6 +140,7 @@ struct CorridorSpec {
   std::optional<corridors::ConstructionOptions> construct;  // build a band from the specimens
   std::optional<PeakSpec> peak;
   std::optional<MissingData> missing_data;
+  std::optional<std::string> xy_part;  // x-y: "loading" or "loading_and_unloading" (xy_path.h)
   std::string description;
   template <class A>
   void Serialize(A* a);
@@ -124,6 +151,7 @@ struct RatingSpec {
   std::string corridor;  // a corridor id
   double weight = 1.0;
   std::map<std::string, std::string> options;  // method options, checked by the method
+  std::optional<RatingWindow> window;          // absent: processing.window, else the reference's
   template <class A>
   void Serialize(A* a);
 };
@@ -134,13 +162,6 @@ struct InjurySpec {
   std::string criterion;              // "hic15", "vc", "knee", ... (injury/criteria.h)
   std::vector<std::string> channels;  // channel names
   std::map<std::string, std::string> options;
-  template <class A>
-  void Serialize(A* a);
-};
-
-struct Gate {
-  double threshold = 0;  // the test passes when its score is at least this
-  bool enabled = true;   // false: reported, never gating
   template <class A>
   void Serialize(A* a);
 };
@@ -158,9 +179,9 @@ struct TestCase {
   std::vector<CorridorSpec> corridors;
   std::vector<RatingSpec> ratings;
   std::vector<InjurySpec> injury_criteria;
-  Gate gate;
-  std::string notes;  // caveats a reader must know (e.g. skeletal vs total deflection)
-  std::string file;   // where it was loaded from (not a YAML key)
+  std::optional<GateSpec> gate;  // absent: the catalog's policy (validation/catalog/gate.yaml)
+  std::string notes;             // caveats a reader must know (e.g. skeletal vs total deflection)
+  std::string file;              // where it was loaded from (not a YAML key)
   template <class A>
   void Serialize(A* a);
 };

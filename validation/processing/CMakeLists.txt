@@ -6,6 +6,8 @@ biofid_library(biofid_processing
     cfc_filter.cc
     interval.cc
     processing_log.cc
+    rating_window.cc
     resample.cc
     signal_checks.cc
+    time_origin.cc
   DEPENDS biofid_core)

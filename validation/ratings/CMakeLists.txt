@@ -12,6 +12,7 @@ biofid_library(biofid_ratings
     cora_method.cc
     dtw_band.cc
     iso18571.cc
+    iso18571_band_method.cc
     iso18571_method.cc
     kernels.cc
     options.cc
@@ -21,6 +22,7 @@ biofid_library(biofid_ratings
     rate.cc
     rating.cc
     rating_methods.cc
+    reference_curve.cc
     xy_path.cc
   DEPENDS biofid_processing biofid_corridors biofid_core)
 # No fused multiply-add in the vectorised kernels: DTW ties must not depend on the machine.

@@ -34,7 +34,8 @@ RatingResult RateIso18571Band(const SampledBand& band, const Iso18571Options& op
       options,
       dt,
       band.reference_text + "inner_corridor=band\nouter_corridor=band+-(b_0-a_0)*max|reference|\n",
-      "against the " + band.description + ": ");
+      "against the " + band.description + ": ",
+      "iso18571_band");
 }
 
 RatingResult RateIso18571Xy(const Curve& response,
@@ -52,14 +53,17 @@ RatingResult RateIso18571Xy(const Curve& response,
   const XyScale scale = ScaleOf(band);
   const auto n = static_cast<size_t>(arc.arc_samples);
   RatingResult r;
-  r.method = "iso18571";
-  r.parameters = "method=iso18571\nedition=ISO/TS 18571:2024 reference code\n" +
-                 CanonicalOptions(o) + CanonicalOptions(arc) +
-                 fmt::format(
-                     "reference=xy_band\nreference_curve={}\nparametrisation="
-                     "normalised_arc_length\nnormalisation=corridor_extent\n"
-                     "phase=none\nR=(w_z*Z+w_m*EM+w_s*ES)/(w_z+w_m+w_s)\n",
-                     band.mean ? "mean" : "midline");
+  r.method = "iso18571_band";
+  r.parameters =
+      "method=iso18571_band\nvariant=biofid's band variant of ISO/TS 18571 (not "
+      "ISO/TS 18571)\n" +
+      CanonicalOptions(o) + CanonicalOptions(arc) +
+      fmt::format(
+          "reference=xy_band\nreference_curve={}\nparametrisation="
+          "normalised_arc_length\nnormalisation=corridor_extent\n"
+          "phase=none\nR=(w_z*Z+w_m*EM+w_s*ES)/(w_z+w_m+w_s)\nrated_part={}\n",
+          band.mean ? "mean" : "midline",
+          corridors::XyPartName(RatedPartOf(band)));
   SealParameters(&r);
   const auto [first, last] = RatedPart(response, band);
   if (first > last) {
@@ -108,6 +112,7 @@ RatingResult RateIso18571Xy(const Curve& response,
   const double rr =
       weights > 0 ? std::clamp((o.w_z * z + o.w_m * em + o.w_s * es) / weights, 0.0, 1.0) : 0.0;
   r.score = rr;
+  r.rated_points = std::pair{first, last};
   r.subscores = {{"Z", z},
                  {"EM", em},
                  {"ES", es},
@@ -121,7 +126,8 @@ RatingResult RateIso18571Xy(const Curve& response,
     for (const std::string& w : s->warnings) r.warnings.push_back(w);
   }
   r.summary = fmt::format(
-      "ISO/TS 18571 along normalised arc length against the x-y band ({} as reference): R = "
+      "band variant of ISO/TS 18571 (not ISO/TS 18571) along normalised arc length against the "
+      "x-y band ({} as reference): R = "
       "{:.3f} ({}), Z {:.3f}, EM {:.3f}, ES {:.3f} (no phase along arc length); response points "
       "{}..{} rated",
       band.mean ? "its mean" : "its midline",

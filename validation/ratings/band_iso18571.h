@@ -1,5 +1,7 @@
-// ISO/TS 18571 against a corridor instead of one reference curve (biofid's definition; the
-// standard itself rates a signal against a signal). docs/ratings.md, "Rating against a band".
+// biofid's band variant of ISO/TS 18571 (the rating method "iso18571_band"): against a corridor
+// instead of one reference curve. It is NOT ISO/TS 18571, which rates a signal against a signal
+// (the method "iso18571", reference_curve.h); its results say so. docs/ratings.md, "The band
+// variant".
 //
 // Time histories (TimeBand, SpecimenSet via band_reference.h):
 //   reference T = the band's mean (or midline, or the specimens' mean);

@@ -36,9 +36,11 @@ RatingResult RateXyContainment(const Curve& response, const corridors::XyBand& b
   const XyScale scale = ScaleOf(band);
   RatingResult r;
   r.method = "containment";
-  r.parameters =
+  r.parameters = fmt::format(
       "method=containment\nweighting=normalised_arc_length\nreference=xy_band\n"
-      "rated_part=from_band_first_x_to_last_y_above_band_final_y\n";
+      "rated_part={}{}\n",
+      corridors::XyPartName(RatedPartOf(band)),
+      band.rated_part == corridors::XyPart::kDerived ? " (derived from the band's forces)" : "");
   SealParameters(&r);
   const auto [first, last] = RatedPart(response, band);
   if (first > last) {
@@ -60,6 +62,7 @@ RatingResult RateXyContainment(const Curve& response, const corridors::XyBand& b
   }
   r.score = total > 0 ? inside / total : 0.0;
   r.subscores = {{"inside_fraction", r.score}};
+  r.rated_points = std::pair{first, last};
   r.summary = fmt::format(
       "{:.1f} % of the response (by normalised arc length, points {}..{}) inside the x-y band",
       100 * r.score,

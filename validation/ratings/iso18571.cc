@@ -238,9 +238,10 @@ RatingResult MakeIso18571Result(const Iso18571Scores& s,
                                 const Iso18571Options& options,
                                 double dt,
                                 const std::string& reference_text,
-                                const std::string& summary_prefix) {
+                                const std::string& summary_prefix,
+                                const std::string& method) {
   RatingResult r;
-  r.method = "iso18571";
+  r.method = method;
   r.score = s.R;
   r.subscores = {{"Z", s.Z}, {"EP", s.EP}, {"EM", s.EM}, {"ES", s.ES}, {"R", s.R}};
   r.subscores.push_back({"shift_samples", static_cast<double>(s.shift)});
@@ -253,14 +254,20 @@ RatingResult MakeIso18571Result(const Iso18571Scores& s,
   if (s.slope_error) r.subscores.push_back({"slope_error", *s.slope_error});
   r.subscores.push_back({"samples", static_cast<double>(s.samples)});
   r.subscores.push_back({"dtw_path_length", static_cast<double>(s.dtw_path_length)});
-  r.parameters = "method=iso18571\nedition=ISO/TS 18571:2024 reference code\n" +
-                 CanonicalOptions(options) + reference_text;
+  r.parameters = method == "iso18571"
+                     ? "method=iso18571\nedition=ISO/TS 18571:2024 reference code\n"
+                     : fmt::format(
+                           "method={}\nvariant=biofid's band variant of ISO/TS 18571 "
+                           "(not ISO/TS 18571)\n",
+                           method);
+  r.parameters += CanonicalOptions(options) + reference_text;
   SealParameters(&r);
   r.warnings = s.warnings;
   r.summary = fmt::format(
-      "{}ISO/TS 18571 R = {:.3f} ({}): Z {:.3f}, EP {:.3f} (shift {} samples = {:.4g} s), EM "
+      "{}{} R = {:.3f} ({}): Z {:.3f}, EP {:.3f} (shift {} samples = {:.4g} s), EM "
       "{:.3f}, ES {:.3f} over {} samples",
       summary_prefix,
+      method == "iso18571" ? "ISO/TS 18571" : "band variant of ISO/TS 18571 (not ISO/TS 18571)",
       s.R,
       GradeOf(s.R),
       s.Z,
@@ -275,7 +282,9 @@ RatingResult MakeIso18571Result(const Iso18571Scores& s,
 
 RatingResult RateIso18571(const Signal& reference,
                           const Signal& candidate,
-                          const Iso18571Options& options) {
+                          const Iso18571Options& options,
+                          const std::string& reference_text,
+                          const std::string& description) {
   CheckIso18571Options(options);
   RequireValidSignal(reference, "reference", kMinSamples);
   RequireValidSignal(candidate, "candidate", kMinSamples);
@@ -304,6 +313,7 @@ RatingResult RateIso18571(const Signal& reference,
     c = &aligned.candidate;
     prefix = log.front().description + "; ";
   }
+  if (!description.empty()) prefix = "against " + description + ": " + prefix;
   const double dt = RequireUniformStep(*t, "reference");
   Iso18571Scores s = ScoreIso18571(t->value, c->value, options);
   if (std::abs(dt - kIsoDt) > 1e-6 * kIsoDt) {
@@ -312,7 +322,19 @@ RatingResult RateIso18571(const Signal& reference,
         "smooths over 9 samples, so ES depends on the sampling rate",
         dt));
   }
-  return MakeIso18571Result(s, options, dt, "reference=signal\n", prefix);
+  // a response that ends before the reference does is rated on less than the reference
+  const double h = dt;
+  if (candidate.time.front() > reference.time.front() + h ||
+      candidate.time.back() < reference.time.back() - h) {
+    s.warnings.push_back(fmt::format(
+        "the candidate covers only [{} s, {} s] of the reference's span [{} s, {} s]: the rest is "
+        "not rated",
+        std::max(candidate.time.front(), reference.time.front()),
+        std::min(candidate.time.back(), reference.time.back()),
+        reference.time.front(),
+        reference.time.back()));
+  }
+  return MakeIso18571Result(s, options, dt, reference_text, prefix);
 }
 
 }  // namespace biofid::validation

@@ -140,16 +140,22 @@ Iso18571Scores ScoreIso18571(std::span<const double> reference,
                              bool search_phase = true);
 
 // Validates and aligns two signals, scores them and fills a RatingResult (method "iso18571").
+// `reference_text` says how the reference was formed (default "reference=signal"; it goes into
+// the parameters), `description` what it is, for the summary.
 RatingResult RateIso18571(const Signal& reference,
                           const Signal& candidate,
-                          const Iso18571Options& options);
+                          const Iso18571Options& options,
+                          const std::string& reference_text = "reference=signal\n",
+                          const std::string& description = "");
 
-// Builds the RatingResult of `scores` (shared with the band ratings). `dt` converts the shift
-// to seconds; `reference_text` says what the reference was (it goes into the parameters).
+// Builds the RatingResult of `scores` (shared with the band variant, method "iso18571_band").
+// `dt` converts the shift to seconds; `reference_text` says what the reference was (it goes
+// into the parameters).
 RatingResult MakeIso18571Result(const Iso18571Scores& scores,
                                 const Iso18571Options& options,
                                 double dt,
                                 const std::string& reference_text,
-                                const std::string& summary_prefix);
+                                const std::string& summary_prefix,
+                                const std::string& method = "iso18571");
 
 }  // namespace biofid::validation

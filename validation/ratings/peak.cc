@@ -209,21 +209,56 @@ RatingResult RatePeak(const Signal& response,
 
 RatingResult RateXyPeak(const Curve& response,
                         const corridors::XyBand& band,
-                        const PeakOptions& o) {
+                        const PeakOptions& o,
+                        const corridors::SpecimenSet* specimens,
+                        bool x_prescribed) {
   for (const Curve* c : {&response, &band.lower, &band.upper}) {
     const std::string why = CheckCurve(*c, 1);
     if (!why.empty()) ThrowInputError({.file = c->name, .key = "x-y curve", .rule = why});
   }
   auto max_of = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
   const double py = max_of(response.y), px = max_of(response.x);
-  const double dy = PeakDeviation(py, max_of(band.lower.y), max_of(band.upper.y));
-  const double dx = PeakDeviation(px, max_of(band.lower.x), max_of(band.upper.x));
+  Range ry{.lo = max_of(band.lower.y), .hi = max_of(band.upper.y)};
+  Range rx{.lo = max_of(band.lower.x), .hi = max_of(band.upper.x)};
+  std::string range_text = "range=max_of_boundaries\n";
+  if (specimens != nullptr && specimens->curves.size() >= 2) {
+    std::vector<double> ys, xs;
+    for (const Curve& c : specimens->curves) {
+      const std::string why = CheckCurve(c, 1);
+      if (!why.empty()) ThrowInputError({.file = c.name, .key = "specimen", .rule = why});
+      ys.push_back(max_of(c.y));
+      xs.push_back(max_of(c.x));
+    }
+    ry = MeanSd(ys, o.sd_factor);
+    rx = MeanSd(xs, o.sd_factor);
+    range_text = fmt::format("range=mean+-sd_factor*sd of the {} specimens' largest y and x\n",
+                             specimens->curves.size());
+  }
+  const double dy = PeakDeviation(py, ry.lo, ry.hi);
+  const double dx = PeakDeviation(px, rx.lo, rx.hi);
   const double sy = PeakScore(dy, o.tolerance), sx = PeakScore(dx, o.tolerance);
   RatingResult r;
   r.method = "peak";
   r.parameters = "method=peak\ndeviation=relative_to_nearer_bound\n" + CanonicalOptions(o) +
-                 "reference=xy_band\nrange=max_of_boundaries\ndirection_used=max\n";
+                 "reference=xy_band\n" + range_text + "direction_used=max\n" +
+                 (x_prescribed ? "x=prescribed_by_the_setup (not scored)\n" : "");
   SealParameters(&r);
+  if (x_prescribed) {
+    r.score = sy;
+    r.subscores = {{"peak_y", sy},
+                   {"y_deviation", dy},
+                   {"within_tolerance", std::abs(dy) <= o.tolerance ? 1.0 : 0.0},
+                   {"peak_y_si", py},
+                   {"peak_x_si", px}};
+    r.summary = fmt::format(
+        "peak y {:.4g} (deviation {:+.1f} %) against the x-y band's {}; x ({:.4g}) is prescribed "
+        "by the setup and not scored",
+        py,
+        100 * dy,
+        specimens ? "specimens' peaks" : "boundary maxima",
+        px);
+    return r;
+  }
   r.score = 0.5 * (sy + sx);
   r.subscores = {
       {"peak_y", sy},
@@ -235,11 +270,12 @@ RatingResult RateXyPeak(const Curve& response,
       {"peak_x_si", px}};
   r.summary = fmt::format(
       "peak y {:.4g} (deviation {:+.1f} %), peak x {:.4g} (deviation "
-      "{:+.1f} %) against the x-y band's boundary maxima",
+      "{:+.1f} %) against the x-y band's {}",
       py,
       100 * dy,
       px,
-      100 * dx);
+      100 * dx,
+      specimens ? "specimens' peaks" : "boundary maxima");
   return r;
 }
 

@@ -7,9 +7,14 @@
 //   TimeBand      extremes of the lower and of the upper boundary (in the rated direction), and
 //                 the times they occur at
 //   XyBand        max y and max x of each boundary (peak force and peak deflection, rated
-//                 separately and averaged)
+//                 separately and averaged); a band built from specimens: mean -+ sd_factor SD
+//                 of the specimens' largest y and x; an x the setup prescribes (a
+//                 deflection-controlled test) is not scored, only y is
 //   PeakTarget    mean -+ sd_factor SD (value; time when published)
-//   SpecimenSet   mean -+ sd_factor SD of the specimens' peaks (value and time)
+//   SpecimenSet   mean -+ sd_factor SD of the specimens' peaks (value and time); a time band
+//                 built from specimens is rated against them (the catalog runner passes them),
+//                 not against where its boundaries peak, which collapses to one instant when
+//                 both peak at the same sample
 //   Signal        the reference's own peak (a single point)
 // Direction: max, min, abs, or auto (the sign of the corridor's largest magnitude).
 //
@@ -74,9 +79,13 @@ double PeakScore(double deviation, double tolerance);
 RatingResult RatePeak(const Signal& response,
                       const corridors::Corridor& corridor,
                       const PeakOptions& options);
+// `specimens`: the x-y curves the band was built from (null: published band); `x_prescribed`:
+// the setup drives x, its peak is not scored.
 RatingResult RateXyPeak(const Curve& response,
                         const corridors::XyBand& band,
-                        const PeakOptions& options);
+                        const PeakOptions& options,
+                        const corridors::SpecimenSet* specimens = nullptr,
+                        bool x_prescribed = false);
 RatingResult RatePeakAgainstSignal(const Signal& response,
                                    const Signal& reference,
                                    const PeakOptions& options);

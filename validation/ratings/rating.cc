@@ -13,4 +13,12 @@ const char* GradeOf(double score) {
 
 void SealParameters(RatingResult* r) { r->parameters_hash = HashHex(r->parameters); }
 
+bool IsCountSubScore(const std::string& name) {
+  for (const char* count :
+       {"samples", "shift_samples", "dtw_path_length", "arc_samples", "specimens"}) {
+    if (name == count) return true;
+  }
+  return false;
+}
+
 }  // namespace biofid::validation

@@ -10,8 +10,10 @@
 //   fmt::print("{} {:.3f} ({})\n", r.method, r.score, GradeOf(r.score));
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace biofid::validation {
@@ -29,7 +31,13 @@ struct RatingResult {
   std::string parameters_hash;        // HashHex(parameters)
   std::string summary;                // one line on how the score came about
   std::vector<std::string> warnings;  // documented fallbacks taken, e.g. zero reference
+  // x-y ratings: the response's points [first, last] that were rated (shown in the report's
+  // plot); absent for time histories (their rated span is the rating window) and when none was
+  std::optional<std::pair<size_t, size_t>> rated_points;
 };
+
+// Sub-scores that count something (samples, shifts in samples, points): integers in JSON.
+bool IsCountSubScore(const std::string& name);
 
 // A response that cannot be rated (not finite, no sample in the corridor's span): the runner
 // records the case as errored with this reason and goes on. Bad input data (a corridor file,

@@ -39,6 +39,9 @@ struct RatingInput {
   const Curve* response_xy = nullptr;             // an x-y response (cross-plot of two channels)
   const Signal* reference = nullptr;              // a reference signal, or
   const corridors::Corridor* corridor = nullptr;  // a corridor
+  // the specimens a constructed band was built from (peak targets come from them), or null
+  const corridors::SpecimenSet* specimens = nullptr;
+  bool x_prescribed = false;  // x-y: the setup prescribes the x channel (its peak is not scored)
 };
 
 struct RatingMethod {
@@ -62,6 +65,7 @@ std::vector<std::string> RatingMethodNames();
 
 // The methods' entries (one file each).
 RatingMethod Iso18571Method();
+RatingMethod Iso18571BandMethod();
 RatingMethod CoraMethod();
 RatingMethod BioRankMethod();
 RatingMethod PeakMethod();

@@ -11,6 +11,7 @@ namespace biofid::validation {
 const std::vector<RatingMethod>& RatingMethods() {
   static const std::vector<RatingMethod> methods = {
       Iso18571Method(),
+      Iso18571BandMethod(),
       CoraMethod(),
       BioRankMethod(),
       PeakMethod(),

@@ -25,15 +25,16 @@ XyScale ScaleOf(const corridors::XyBand& band) {
   return s;
 }
 
-namespace {
-
-// A boundary that ends at its largest x (within 1 % of the band's width) covers loading only.
-bool EndsOnLoading(const Curve& c, double width) {
-  const double x_max = *std::max_element(c.x.begin(), c.x.end());
-  return x_max - c.x.back() <= 0.01 * width;
+corridors::XyPart RatedPartOf(const corridors::XyBand& band) {
+  if (band.rated_part != corridors::XyPart::kDerived) return band.rated_part;
+  double peak = 0, end = 0;
+  for (const Curve* c : {&band.lower, &band.upper}) {
+    peak += *std::max_element(c->y.begin(), c->y.end());
+    end += c->y.back();
+  }
+  return end < kUnloadedFraction * peak ? corridors::XyPart::kLoadingAndUnloading
+                                        : corridors::XyPart::kLoading;
 }
-
-}  // namespace
 
 std::pair<size_t, size_t> RatedPart(const Curve& response, const corridors::XyBand& band) {
   const double x_start = std::min(band.lower.x.front(), band.upper.x.front());
@@ -46,12 +47,7 @@ std::pair<size_t, size_t> RatedPart(const Curve& response, const corridors::XyBa
     }
   }
   if (first >= n) return {1, 0};
-  const double width = std::max({band.lower.x.back(),
-                                 band.upper.x.back(),
-                                 *std::max_element(band.lower.x.begin(), band.lower.x.end()),
-                                 *std::max_element(band.upper.x.begin(), band.upper.x.end())}) -
-                       x_start;
-  if (EndsOnLoading(band.lower, width) && EndsOnLoading(band.upper, width)) {
+  if (RatedPartOf(band) == corridors::XyPart::kLoading) {
     // a loading corridor rates the response's loading: up to its largest deflection
     last = first;
     for (size_t i = first; i < n; ++i) {

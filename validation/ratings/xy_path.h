@@ -6,10 +6,15 @@
 //
 // The rated part of a response is the part the band covers: from its first sample at or beyond
 // the band's first x to
-//  - its largest deflection (x), when both boundaries end at their largest x: a loading
-//    corridor (Kent 2004, Viano 1989 force-deflection) rates the response's loading;
-//  - its last sample at or above the band's final y otherwise: a corridor whose boundaries end
-//    on unloading (Lebarbé 2012, Lobdell) rates loading and unloading down to that force.
+//  - its largest deflection (x) for a loading corridor (Kent 2004, Viano 1989
+//    force-deflection): the response's loading;
+//  - its last sample at or above the band's final y for a corridor that covers unloading
+//    (Lebarbé 2012, Lobdell): loading and unloading down to that force.
+// Which of the two a band is, is declared (XyBand::rated_part, the catalog's `xy_part:`) or
+// derived from the band's forces, never from its x: a band covers unloading when the force at
+// the ends of its boundaries has fallen below kUnloadedFraction of their peak forces (summed
+// over both boundaries). An end cap that curls back in x (an ARCGen envelope's, or digitising
+// noise) does not make a loading corridor an unloading one.
 #pragma once
 
 #include <string>
@@ -29,6 +34,14 @@ struct XyScale {
 // The band's extent; InputError when it is degenerate (zero width or height) or a boundary
 // has fewer than 2 points or a non-finite one.
 XyScale ScaleOf(const corridors::XyBand& band);
+
+// The force (y) at a band's end, as a fraction of its peak force, below which it covers
+// unloading: Lebarbé 2012 ends at 0.12-0.51 of its peaks, Lobdell at 0.19, ARCGen corridors of
+// Kroell's loops near 0; loading corridors (Kent 2004, Viano 1989) at 0.97-1.
+inline constexpr double kUnloadedFraction = 0.8;
+
+// The part a band rates: its declared one, or the derived one (above).
+corridors::XyPart RatedPartOf(const corridors::XyBand& band);
 
 // Indices [first, last] of the rated part of `response`; empty (first > last) when the
 // response never reaches the band.

@@ -24,10 +24,18 @@ struct ChannelResult {
   Peak peak;        // of the processed response (largest magnitude)
 };
 
+// The span of the response a rating rated (validation/processing/rating_window.h): the rating
+// window, or for an x-y rating the times of the first and last rated points.
+struct RatedSpan {
+  double start = 0, end = 0;  // s
+  std::string rule;           // how the window was chosen, e.g. "reference .. response_peak"
+};
+
 struct RatingOutcome {
   RatingSpec spec;
   std::optional<RatingResult> result;  // absent: not rated
   std::string not_rated;               // why not
+  std::optional<RatedSpan> rated;      // what was rated (with a result)
 };
 
 struct CorridorResult {
@@ -42,6 +50,7 @@ struct CorridorResult {
   std::string unavailable;
   std::optional<corridors::Provenance> provenance;
   std::string data_file;
+  std::vector<std::string> transformations;  // what was done to the published curves
 };
 
 // One injury criterion computed from the model's response (HIC, VC, RTI, Nij, femur force, ...),
@@ -100,6 +109,7 @@ struct CaseResult {
   std::optional<double> score;  // weighted mean of the ratings that could be computed
   std::string error;            // why the case errored, or was not run
   std::vector<ProcessingStep> processing;
+  std::string time_origin;  // how t = 0 was set (processing.time_origin), empty: as simulated
   std::vector<ChannelResult> channels;
   std::vector<CorridorResult> corridors;
   std::vector<RatingOutcome> ratings;

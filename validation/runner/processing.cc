@@ -7,6 +7,8 @@
 
 #include "core/interpolate.h"
 #include "validation/processing/cfc_filter.h"
+#include "validation/processing/time_origin.h"
+#include "validation/ratings/rating.h"
 
 namespace biofid::validation {
 
@@ -53,6 +55,27 @@ template ProcessedSignal<double> ResampleAndWindow<double>(ProcessedSignal<doubl
 template ProcessedSignal<solver::Jet> ResampleAndWindow<solver::Jet>(ProcessedSignal<solver::Jet>,
                                                                      const Processing&,
                                                                      ProcessingLog*);
+
+std::string ShiftToTimeOrigin(double threshold,
+                              const std::string& rule_text,
+                              size_t origin_index,
+                              std::vector<Signal*> channels,
+                              ProcessingLog* log) {
+  const Signal& o = *channels.at(origin_index);
+  const std::optional<double> t0 = OnsetTime(o.time, o.value, threshold);
+  if (!t0) {
+    throw RatingError(
+        fmt::format("{}: the response's '{}' never reaches the threshold, so it "
+                    "cannot be put on the experiment's time axis",
+                    rule_text,
+                    o.name));
+  }
+  for (Signal* s : channels) ShiftTime(-*t0, &s->time);
+  const std::string text =
+      fmt::format("{}: the model's onset at {:.4g} ms of the simulation", rule_text, *t0 * 1e3);
+  AppendStep(log, {"time_origin", text, fmt::format("onset_s={:.17g}", *t0)});
+  return text;
+}
 
 Signal ProcessChannel(const Signal& raw, const Processing& spec, ProcessingLog* log) {
   Signal s = raw;

@@ -43,4 +43,13 @@ extern template ProcessedSignal<solver::Jet> ResampleAndWindow<solver::Jet>(
 // The whole chain on a double response.
 Signal ProcessChannel(const Signal& raw, const Processing& spec, ProcessingLog* log);
 
+// Moves t = 0 of every signal to the onset of `channels[origin_index]` (time_origin.h) and
+// returns what was done, for the report. RatingError when the channel never reaches the
+// threshold: the response cannot be put on the experiment's time axis.
+std::string ShiftToTimeOrigin(double threshold,
+                              const std::string& rule_text,
+                              size_t origin_index,
+                              std::vector<Signal*> channels,
+                              ProcessingLog* log);
+
 }  // namespace biofid::validation

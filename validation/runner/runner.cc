@@ -26,7 +26,7 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-CaseResult Describe(const LoadedTestCase& test) {
+CaseResult Describe(const Catalog& catalog, const LoadedTestCase& test) {
   const TestCase& s = test.spec;
   CaseResult r;
   r.id = s.id;
@@ -39,7 +39,7 @@ CaseResult Describe(const LoadedTestCase& test) {
   r.model_part = s.model.part;
   r.model_state = s.model.state;
   r.notes = s.notes;
-  r.gate = s.gate;
+  r.gate = catalog.GateOf(test);
   for (const auto& spec : s.corridors) {
     const LoadedCorridor* c = test.FindCorridor(spec.id);
     CorridorResult cr{.id = spec.id,
@@ -59,6 +59,7 @@ CaseResult Describe(const LoadedTestCase& test) {
       cr.unavailable = c->unavailable;
       cr.provenance = c->provenance;
       cr.data_file = c->data_file;
+      cr.transformations = c->transformations;
     }
     r.corridors.push_back(std::move(cr));
   }
@@ -157,7 +158,7 @@ CaseResult Runner::RunCase(const LoadedTestCase& test,
 }
 
 CaseResult Runner::Score(const LoadedTestCase& test, const Responses& responses) const {
-  CaseResult r = Describe(test);
+  CaseResult r = Describe(catalog_, test);
   r.simulation_samples = responses.samples;
   if (responses.status != Responses::Status::kOk) {
     r.status =
@@ -182,16 +183,29 @@ CaseResult Runner::Score(const LoadedTestCase& test, const Responses& responses)
       if (const std::string why = CheckSignal(cr.response); !why.empty()) {
         throw RatingError(fmt::format("channel '{}' after processing: {}", c.name, why));
       }
-      cr.peak = MaxAbsOf(cr.response);
       r.channels.push_back(std::move(cr));
     }
+    if (test.time_origin) {  // the experiment's records were moved to theirs on load
+      std::vector<Signal*> signals;
+      size_t origin = 0;
+      for (size_t i = 0; i < r.channels.size(); ++i) {
+        if (r.channels[i].name == test.time_origin->channel) origin = i;
+        signals.push_back(&r.channels[i].response);
+      }
+      r.time_origin = ShiftToTimeOrigin(
+          test.time_origin->threshold, test.time_origin->text, origin, signals, &r.processing);
+    }
+    for (auto& c : r.channels) c.peak = MaxAbsOf(c.response);
+    RatingContext context{.origin = test.spec.file, .window = {}, .prescribed = {}};
+    if (test.experiment) context.prescribed = test.experiment->prescribed_channels();
     for (const auto& spec : test.spec.ratings) {
       const auto c = std::find_if(r.corridors.begin(),
                                   r.corridors.end(),
                                   [&](const CorridorResult& k) { return k.id == spec.corridor; });
       BIOFID_CHECK(c != r.corridors.end()) << "rating of " << test.spec.id << " names corridor '"
                                            << spec.corridor << "' (the catalog loader checks it)";
-      r.ratings.push_back(RateOne(spec, *c, r.channels, test.spec.file));
+      context.window = WindowOf(spec, test.spec.processing);
+      r.ratings.push_back(RateOne(spec, {.corridor = &*c}, r.channels, context));
     }
     for (const auto& spec : test.spec.injury_criteria) {
       for (auto& criterion : ComputeInjuryCriterion(spec, r.channels))

@@ -47,6 +47,7 @@ ratings:
   - {method: containment, corridor: fd}
 gate:
   threshold: 0.5
+  reason: the fixture's own threshold
 )";
 
 inline const char* kValidData =
@@ -54,7 +55,7 @@ inline const char* kValidData =
 
 inline const char* kValidProvenance =
     R"(original: test fixture written by the test itself, not experimental data
-source: {by: the test}
+source: {by: the test, page: none (written by the test)}
 licence: none (fixture)
 copied_from: nowhere (fixture)
 format: {delimiter: ";", header_rows: 2, layout: pairs, name_row: 1, x_unit: mm, y_unit: N}

@@ -45,7 +45,7 @@ model: {{part: {}, state: passive}}
 channels: [{{name: x, quantity: force, unit: N, description: x}}]
 corridors: [{{id: c, kind: peak, x: time, y: x, peak: {{mean: 1 N, sd: 1 N, source: none}}, description: c}}]
 ratings: [{{method: peak, corridor: c}}]
-gate: {{threshold: 0.5}}
+gate: {{threshold: 0.5, reason: the fixture's own threshold}}
 )",
                                        setup,
                                        part);

@@ -12,5 +12,5 @@ biofid_test(test_ratings
 # `biofid score` end to end: runs the built command.
 biofid_test(test_score_cli
   SOURCES score_cli_test.cc
-  DEPENDS nlohmann_json::nlohmann_json
+  DEPENDS nlohmann_json::nlohmann_json fmt::fmt
   RUNS_BIOFID)

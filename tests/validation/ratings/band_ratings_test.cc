@@ -60,10 +60,26 @@ double Sub(const RatingResult& r, const std::string& name) {
   return 0;
 }
 
+TEST_CASE("iso18571 against a band rates its published mean exactly as the standard does") {
+  const Signal ref = Pulse(1.0, 0), cand = Pulse(1.15, 1e-3);
+  // a band much wider than the standard's inner corridor: the standard ignores the band
+  const Corridor c = TimeBandAround(ref, 0.4 * 3000.0, true);
+  const RatingResult iso = Rate("iso18571", {.response = &cand, .corridor = &c}, {});
+  const RatingResult plain = RateIso18571(ref, cand, {});
+  for (const char* k : {"Z", "EP", "EM", "ES", "R"}) {
+    INFO(k);
+    CHECK(Sub(iso, k) == Sub(plain, k));
+  }
+  CHECK_THAT(iso.parameters, Contains("reference_curve=mean"));
+  // the band variant is a different number under a different name
+  const RatingResult band = Rate("iso18571_band", {.response = &cand, .corridor = &c}, {});
+  CHECK(Sub(band, "Z") > Sub(iso, "Z"));
+}
+
 TEST_CASE("a band equal to the standard's inner corridor rates as the standard does") {
   const Signal ref = Pulse(1.0, 0), cand = Pulse(1.15, 1e-3);
   const Corridor c = TimeBandAround(ref, 0.05 * 3000.0, true);
-  const RatingResult band = Rate("iso18571", {.response = &cand, .corridor = &c}, {});
+  const RatingResult band = Rate("iso18571_band", {.response = &cand, .corridor = &c}, {});
   const RatingResult plain = RateIso18571(ref, cand, {});
   for (const char* k : {"Z", "EP", "EM", "ES", "R"}) {
     INFO(k);
@@ -77,9 +93,17 @@ TEST_CASE("inside the band the corridor score is 1, the midline is the reference
   const Signal ref = Pulse(1.0, 0);
   const Corridor c = TimeBandAround(ref, 600.0, false);
   const Signal inside = Pulse(1.1, 0);  // at most 300 N from the midline
-  const RatingResult r = Rate("iso18571", {.response = &inside, .corridor = &c}, {});
+  const RatingResult r = Rate("iso18571_band", {.response = &inside, .corridor = &c}, {});
   CHECK(Sub(r, "Z") == 1.0);
   CHECK_THAT(r.parameters, Contains("reference_curve=midline"));
+  // the standard has no reference curve in a band without a mean: it refuses, unless asked
+  CHECK_THROWS_WITH(Rate("iso18571", {.response = &inside, .corridor = &c}, {}),
+                    Contains("no mean curve") && Contains("iso18571_band"));
+  const RatingResult mid =
+      Rate("iso18571", {.response = &inside, .corridor = &c}, {{"reference", "midline"}});
+  CHECK_THAT(mid.parameters,
+             Contains("reference_curve=midline") && Contains("not a published mean"));
+  CHECK(Sub(mid, "Z") < 1.0);
   const RatingResult k = Rate("containment", {.response = &inside, .corridor = &c}, {});
   CHECK(k.score == 1.0);
 }
@@ -182,7 +206,7 @@ TEST_CASE("x-y bands: containment and ISO/TS 18571 along arc length") {
                    .y_dimension = Dimension::Force(),
                    .shape = corridors::XyBand{.lower = lo, .upper = hi}};
   CHECK(Rate("containment", {.response_xy = &mid, .corridor = &c}, {}).score == 1.0);
-  const RatingResult iso = Rate("iso18571", {.response_xy = &mid, .corridor = &c}, {});
+  const RatingResult iso = Rate("iso18571_band", {.response_xy = &mid, .corridor = &c}, {});
   CHECK(Sub(iso, "Z") == 1.0);
   // the midline (lower and upper each resampled along their own arc length) is close to mid
   CHECK(iso.score > 0.99);
@@ -190,14 +214,15 @@ TEST_CASE("x-y bands: containment and ISO/TS 18571 along arc length") {
   // with mid as the published mean, the response is the reference: every score 1
   Corridor with_mean = c;
   std::get<corridors::XyBand>(with_mean.shape).mean = mid;
-  const RatingResult exact = Rate("iso18571", {.response_xy = &mid, .corridor = &with_mean}, {});
+  const RatingResult exact =
+      Rate("iso18571_band", {.response_xy = &mid, .corridor = &with_mean}, {});
   CHECK_THAT(exact.score, WithinAbs(1.0, 1e-12));
   CHECK_THAT(exact.parameters, Contains("phase=none"));
   CHECK_THAT(iso.parameters, Contains("normalised_arc_length"));
   // a stiffer response leaves the band
   Curve stiff = mid;
   for (double& y : stiff.y) y *= 1.3;
-  const RatingResult s = Rate("iso18571", {.response_xy = &stiff, .corridor = &c}, {});
+  const RatingResult s = Rate("iso18571_band", {.response_xy = &stiff, .corridor = &c}, {});
   CHECK(Sub(s, "Z") < 1.0);
   CHECK(s.score < iso.score);
   const RatingResult pk = Rate("peak", {.response_xy = &stiff, .corridor = &c}, {});

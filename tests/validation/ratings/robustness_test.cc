@@ -74,7 +74,7 @@ TEST_CASE("every method returns a finite score in [0, 1] for any valid input") {
                                 .x_dimension = Dimension::Time(),
                                 .y_dimension = Dimension::Force(),
                                 .shape = band};
-    for (const char* method : {"iso18571", "cora", "peak", "containment"}) {
+    for (const char* method : {"iso18571_band", "cora", "peak", "containment"}) {
       INFO(method << " band trial " << trial);
       const RatingResult r = Rate(method, {.response = &cand, .corridor = &c}, {});
       CHECK(std::isfinite(r.score));

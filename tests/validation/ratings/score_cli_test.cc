@@ -1,11 +1,16 @@
 // End-to-end: `biofid score` on the frozen reference vectors (exit codes, text and JSON output).
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "tests/biofid_command.h"
+#include "tests/test_dir.h"
 
 namespace {
 
@@ -32,6 +37,138 @@ TEST_CASE("biofid score --json prints Z, EP, EM, ES, R and the parameter hash") 
   CHECK_THAT(j["R"].get<double>(), WithinAbs(0.8806620442246913, 1e-6));
   CHECK(j["parameters_hash"].get<std::string>().size() == 16);
   CHECK(j["grade"] == "good");
+}
+
+// The (time, value) rows of a reference vector.
+std::vector<std::pair<std::string, double>> Rows(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::pair<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    const size_t comma = line.find(',');
+    rows.emplace_back(line.substr(0, comma), std::stod(line.substr(comma + 1)));
+  }
+  return rows;
+}
+
+nlohmann::json ScoreJson(const std::string& args) {
+  const CommandRun r = RunBiofid("score --method iso18571 " + args + " --json");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  return nlohmann::json::parse(r.output);
+}
+
+TEST_CASE("iso18571 against a specimen set is the standard against the set's mean curve") {
+  // three specimens whose mean is the reference vector: 0.5 x, 1 x and 1.5 x (exact in binary)
+  const biofid::testing::TestDir dir("score_set_vs_mean");
+  const std::string id = "08_noise_shift_scale";
+  const auto rows = Rows(kVectors + id + "_ref.csv");
+  std::ostringstream set, band, midline;
+  set << "time,a,b,c\n";
+  band << "time,lower,upper,mean\n";
+  midline << "time,lower,upper\n";
+  for (const auto& [t, v] : rows) {
+    set << t << "," << fmt::format("{:.17g},{:.17g},{:.17g}", 0.5 * v, v, 1.5 * v) << "\n";
+    // a band much wider than the standard's inner corridor: the standard ignores its width
+    band << t << "," << fmt::format("{:.17g},{:.17g},{:.17g}", v - 40, v + 40, v) << "\n";
+    midline << t << "," << fmt::format("{:.17g},{:.17g}", v - 40, v + 60) << "\n";
+  }
+  const std::string set_csv = dir.Write("set.csv", set.str()).string();
+  const std::string band_csv = dir.Write("band.csv", band.str()).string();
+  const std::string midline_csv = dir.Write("midline.csv", midline.str()).string();
+  const std::string cand = kVectors + id + "_cand.csv";
+  const nlohmann::json mean = ScoreJson(kVectors + id + "_ref.csv " + cand);
+  const nlohmann::json of_set = ScoreJson("'" + set_csv + "' " + cand);
+  const nlohmann::json of_band = ScoreJson("'" + band_csv + "' " + cand);
+  for (const char* k : {"Z", "EP", "EM", "ES", "R"}) {
+    INFO(k);
+    CHECK_THAT(of_set[k].get<double>(), WithinAbs(mean[k].get<double>(), 1e-12));
+    CHECK_THAT(of_band[k].get<double>(), WithinAbs(mean[k].get<double>(), 1e-12));
+  }
+  CHECK_THAT(mean["R"].get<double>(), WithinAbs(0.8806620442246913, 1e-6));  // the standard's
+  // a band without a mean: refused, or rated against its midline only when asked, and named so
+  const CommandRun refused = RunBiofid("score --method iso18571 '" + midline_csv + "' " + cand);
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.output, Contains("no mean curve") && Contains("iso18571_band"));
+  const nlohmann::json mid =
+      ScoreJson("'" + midline_csv + "' " + cand + " --option reference=midline");
+  CHECK_THAT(mid["parameters"].get<std::string>(), Contains("not a published mean"));
+  CHECK(mid["R"].get<double>() != mean["R"].get<double>());
+}
+
+TEST_CASE("biofid score rates a catalog response as the catalog does, on the same path") {
+  // the catalog's run of a test with a specimen set made a band, a time band and an x-y band
+  const biofid::testing::TestDir dir("score_both_ways");
+  const std::string id = "viano1989_lateral_thorax_4.4ms";
+  const CommandRun run =
+      RunBiofid("run --quiet --only '" + id + "' --out '" + (dir / "run").string() + "'");
+  INFO(run.output);
+  REQUIRE(run.exit_code == 0);
+  std::ifstream in(dir / "run" / "results.json");
+  const nlohmann::json results = nlohmann::json::parse(in);
+  const nlohmann::json& test = results["tests"][0];
+  REQUIRE(test["id"] == id);
+  // the processed response the ratings saw, written as a user would (SI, units in the header)
+  const nlohmann::json* force = nullptr;
+  const nlohmann::json* deflection = nullptr;
+  for (const auto& c : test["channels"]) {
+    if (c["name"] == "impactor_force") force = &c;
+    if (c["name"] == "deflection") deflection = &c;
+  }
+  REQUIRE((force != nullptr && deflection != nullptr));
+  std::ostringstream time_csv, xy_csv;
+  time_csv << "time [s],force [N]\n";
+  xy_csv << "time [s],deflection [m],force [N]\n";
+  for (size_t i = 0; i < (*force)["time"].size(); ++i) {
+    const double t = (*force)["time"][i], f = (*force)["value"][i], d = (*deflection)["value"][i];
+    time_csv << fmt::format("{:.17g},{:.17g}\n", t, f);
+    xy_csv << fmt::format("{:.17g},{:.17g},{:.17g}\n", t, d, f);
+  }
+  const std::string cand = "'" + dir.Write("force.csv", time_csv.str()).string() + "'";
+  const std::string cand_xy = "'" + dir.Write("xy.csv", xy_csv.str()).string() + "'";
+  auto file_of = [&](const std::string& corridor) {
+    for (const auto& c : test["corridors"]) {
+      if (c["id"] == corridor) return "'" + c["data_file"].get<std::string>() + "'";
+    }
+    FAIL("no corridor " << corridor);
+    return std::string();
+  };
+  auto catalog_score = [&](const std::string& method, const std::string& corridor) {
+    for (const auto& r : test["ratings"]) {
+      if (r["method"] == method && r["corridor"] == corridor) return r["score"].get<double>();
+    }
+    FAIL("no rating " << method << " of " << corridor);
+    return 0.0;
+  };
+  struct Case {
+    std::string method, corridor, args;
+  };
+  const std::vector<Case> cases = {
+      {"iso18571",
+       "pmhs_force_time",
+       file_of("pmhs_force_time") + " " + cand +
+           " --specimens 17,36,40,41 --construct meansd --construct-option step=0.1ms"},
+      {"peak",
+       "pmhs_force_time",
+       file_of("pmhs_force_time") + " " + cand +
+           " --specimens 17,36,40,41 --construct meansd --construct-option step=0.1ms"},
+      {"containment",
+       "published_force_time",
+       file_of("published_force_time") + " " + cand +
+           " --lower LS_force_time_lower --upper LS_force_time_upper"},
+      {"containment",
+       "published_force_deflection",
+       "--xy " + file_of("published_force_deflection") + " " + cand_xy +
+           " --lower LS_force_deflection_lower --upper LS_force_deflection_upper"}};
+  for (const Case& c : cases) {
+    INFO(c.method << " of " << c.corridor);
+    const CommandRun r = RunBiofid("score --method " + c.method + " " + c.args + " --json");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const double score = nlohmann::json::parse(r.output)["score"].get<double>();
+    CHECK_THAT(score, WithinAbs(catalog_score(c.method, c.corridor), 1e-12));
+  }
 }
 
 TEST_CASE("biofid score prints the sub-scores as text, every method runs") {
@@ -66,8 +203,8 @@ TEST_CASE("biofid score: bad input exits 2 with the rule broken") {
   fclose(f);
   const CommandRun order = RunBiofid("score " + bad + " " + bad);
   CHECK(order.exit_code == 2);
-  CHECK_THAT(order.output, Contains("score_cli_test_bad.csv:4:1"));
-  CHECK_THAT(order.output, Contains("must increase"));
+  CHECK_THAT(order.output, Contains("score_cli_test_bad.csv:4"));
+  CHECK_THAT(order.output, Contains("does not increase"));
 }
 
 TEST_CASE("biofid score on an all-zero reference: a defined score with a warning, no NaN") {

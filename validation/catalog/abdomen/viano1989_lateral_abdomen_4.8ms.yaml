@@ -65,8 +65,6 @@ ratings:
   - {method: peak, corridor: pmhs_force_time, weight: 0.2}
   - {method: containment, corridor: published_force_time, weight: 0.2}
   - {method: containment, corridor: published_force_deflection, weight: 0.2}
-gate:
-  threshold: 0.4
 notes: >
   4.8 m/s is the group label of the data file, not a run speed: individual run speeds differ
   within a group. Run speeds in the SAFER injury tables: 19: 6.1 m/s, 23: 5.5 m/s, 24: 5.4 m/s,
@@ -76,6 +74,3 @@ notes: >
   deflection is the impactor's displacement relative to the rest of the body; the published force-
   deflection boundaries are labelled "Impactor Deflection" by the SAFER notebook, in cm in the
   file.
-  Gate: a regression guard about 0.1 below the score of the uncalibrated lateral parameters (0.49
-  when the test was added); the lateral parameters are the Lobdell frontal values, not yet
-  calibrated.

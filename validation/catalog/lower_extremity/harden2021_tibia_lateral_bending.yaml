@@ -48,14 +48,11 @@ ratings:
   - {method: iso18571, corridor: reaction_force, weight: 0.4}
   - {method: cora, corridor: reaction_force, weight: 0.3}
   - {method: peak, corridor: reaction_force, weight: 0.3}
-gate:
-  threshold: 0.3
-  enabled: false
 notes: >
   The measured force is the sum of the two support load cells at 6 m/s, where the bone's inertia
   dominates the first millisecond; the model is quasi-static (dynamic displacement-controlled
-  bending is refused, see docs/models.md), so its force is the bending resistance alone and the
-  test is reported, not gated. The span is not in the reference data: 300 mm is assumed (the tibia
+  bending is refused, see docs/models.md), so its force is the bending resistance alone (a known
+  failure, validation/catalog/gate.yaml). The span is not in the reference data: 300 mm is assumed (the tibia
   between its potting cups), with the impactors at 40 % and 60 % of it (the source says 40 % and
   60 % of the tibia's length). The SAFER notebook calls the test "4-pt bending"; the source of its
   numbers is not stated (likely digitised or supplied). Five female (mean 89 y) and five male

@@ -32,6 +32,9 @@ channels:
   - {name: fractured, quantity: dimensionless, unit: "1", description: 1 once the shaft is broken through}
 processing:
   sample_interval: 0.1 ms
+  # the records start before the impactor reaches the bone: t = 0 at first contact, in the
+  # records (each test at its own onset) and in the model alike
+  time_origin: {channel: force, threshold: 0.5 kN}
 corridors:
   - id: impactor_force
     kind: specimens
@@ -53,8 +56,6 @@ corridors:
       presumably mm), including the travel before contact; shown, not rated
 ratings:
   - {method: peak, corridor: impactor_force, weight: 1, options: {rate_time: "false"}}
-gate:
-  threshold: 0.8
 notes: >
   Only the peak (fracture) force is rated: the records start before the impactor reaches the bone
   (the force rises at 18-27 ms) while the model's loading starts at contact, so time histories
@@ -68,6 +69,3 @@ notes: >
   dependence of cortical bone are not represented (dynamic displacement-controlled bending is
   refused, see docs/models.md). Impactor displacement unit unlabelled in the source (presumably
   mm).
-  Gate: the fracture force lies within the five tests' mean +- SD with the default bone parameters
-  (score 1.0 when the test was added); 0.8 guards against regressions of the bone material or
-  section.

@@ -86,8 +86,6 @@ ratings:
   - {method: cora, corridor: bending_angle, weight: 0.3}
 injury_criteria:
   - {criterion: knee, channels: [shear_displacement, bending_angle]}
-gate:
-  threshold: 0.5
 notes: >
   No public numeric data for Kajzer's tests are known (reference README, "Tests without public
   data"): the test runs and is reported "not rated: no corridor data" until the curves are put

@@ -49,8 +49,6 @@ corridors:
 ratings:
   - {method: containment, corridor: load_deflection, weight: 0.5}
   - {method: peak, corridor: load_deflection, weight: 0.5}
-gate:
-  threshold: 0.5
 notes: >
   No public numeric copy of Yamada's curves is known (reference README, "Tests without public
   data"): the test runs and is reported "not rated: no corridor data" until the curve is put where

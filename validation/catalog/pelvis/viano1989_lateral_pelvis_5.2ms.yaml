@@ -58,9 +58,6 @@ ratings:
   - {method: iso18571, corridor: pmhs_force_time, weight: 0.4}
   - {method: peak, corridor: pmhs_force_time, weight: 0.2}
   - {method: containment, corridor: published_force_time, weight: 0.4}
-gate:
-  threshold: 0.5
-  enabled: false
 notes: >
   5.2 m/s is the group label of the data file, not a run speed: individual run speeds differ
   within a group. The SAFER notebook lists no run speeds for the pelvis impacts. The SAFER run
@@ -71,6 +68,3 @@ notes: >
   pelvis. The column pair corr of the data file is taken as the force-time corridor of this
   condition, as the reference README suggests ("apparently"); it is not used by the SAFER
   notebook.
-  Gate: reported, not gating: the pelvis parameters are order-of-magnitude assumptions
-  (solver/models/am50.yaml) and the model misses the corridor (0.40 when the test was added; too
-  soft and too slow). Enable at 0.5 once the pelvis is calibrated.

@@ -48,9 +48,6 @@ ratings:
   - {method: iso18571, corridor: pmhs_force_time, weight: 0.5}
   - {method: cora, corridor: pmhs_force_time, weight: 0.2}
   - {method: peak, corridor: pmhs_force_time, weight: 0.3}
-gate:
-  threshold: 0.5
-  enabled: false
 notes: >
   9.8 m/s is the group label of the data file, not a run speed: individual run speeds differ
   within a group. The SAFER notebook lists no run speeds for the pelvis impacts. The SAFER run
@@ -59,6 +56,3 @@ notes: >
   curves start between -0.10 and 0.11 ms (digitisation). The model's deflection is the impactor's
   displacement relative to the rest of the body; no force-deflection corridor is published for the
   pelvis.
-  Gate: reported, not gating: the pelvis parameters are order-of-magnitude assumptions
-  (solver/models/am50.yaml) and the model misses the corridor (0.32 when the test was added; too
-  soft and too slow). Enable at 0.5 once the pelvis is calibrated.

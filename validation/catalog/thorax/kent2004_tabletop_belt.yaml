@@ -47,13 +47,10 @@ corridors:
       the 15 PMHS posterior force-chest deflection curves, loading phase, unscaled
 ratings:
   - {method: containment, corridor: pmhs_corridor, weight: 0.4}
-  - {method: iso18571, corridor: pmhs_corridor, weight: 0.3}
+  - {method: iso18571_band, corridor: pmhs_corridor, weight: 0.3}
   - {method: peak, corridor: pmhs_corridor, weight: 0.3}
 injury_criteria:
   - {criterion: chest_deflection, channels: [chest_deflection]}
-gate:
-  threshold: 0.5
-  enabled: false
 notes: >
   Loading phase only: Kent's curves end at peak deflection, and so does the run. It ends at 41.4
   mm, where the boundaries of the ARCGen corridor end (the characteristic average ends at the mean
@@ -71,7 +68,3 @@ notes: >
   the rib cage under it is stiffened by thorax/belt_stiffness (once), whose default is Kent et al.
   2003's factor of about three for diagonal belt against hub loading. The chest_deflection
   criterion reports the prescribed peak deflection (a controlled input here, not a response).
-  Gate: reported, not gating, while the thorax parameters are calibrated to hub impacts only: with
-  the shipped calibrated set (am50-calibrated.yaml) the table-top scores are 0.35-0.43, with the
-  literature defaults 0.55 (hub), 0.88 (belt), 0.21 (double belt). Enable the gate at 0.5 once the
-  table-top conditions are part of the thorax calibration.

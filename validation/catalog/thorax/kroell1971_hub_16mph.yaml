@@ -56,8 +56,6 @@ ratings:
   - {method: peak, corridor: lobdell_skeletal, weight: 0.25}
   - {method: containment, corridor: kroell_specimens, weight: 0.25}
   - {method: peak, corridor: kroell_specimens, weight: 0.25}
-gate:
-  threshold: 0.5
 notes: >
   The Lobdell corridor is drawn in skeletal deflection; it is compared with the model's
   sternum-to-spine deflection, not with the total deflection of the Kroell curves. ARCGen's

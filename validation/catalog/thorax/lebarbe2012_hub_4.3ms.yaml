@@ -42,8 +42,6 @@ corridors:
 ratings:
   - {method: containment, corridor: force_deflection, weight: 0.5}
   - {method: peak, corridor: force_deflection, weight: 0.5}
-gate:
-  threshold: 0.5
 notes: >
   The corridors were digitised by the SAFER HBM team, who call them "unnormalised"; whether they
   are the 50th-percentile-scaled targets of the paper is to be checked against it. The model's

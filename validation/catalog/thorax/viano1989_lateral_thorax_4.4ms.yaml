@@ -67,8 +67,6 @@ ratings:
   - {method: containment, corridor: published_force_deflection, weight: 0.2}
 injury_criteria:
   - {criterion: chest_deflection, channels: [deflection]}
-gate:
-  threshold: 0.5
 notes: >
   4.4 m/s is the group label of the data file, not a run speed: individual run speeds differ
   within a group. Run speeds in the SAFER injury tables: 17: 5.5 m/s, 36: 4 m/s, 40: 3.82 m/s, 41:
@@ -80,6 +78,3 @@ notes: >
   chest_deflection criterion's 63 mm limit is FMVSS 208's frontal Hybrid III value; Viano's own
   lateral tolerances (C = 38 %, VC = 1.47 m/s for 25 % risk) need the chest width Viano normalised
   by, which the reference data does not give.
-  Gate: a regression guard about 0.1 below the score of the uncalibrated lateral parameters (0.59
-  when the test was added); the lateral parameters are the Lobdell frontal values, not yet
-  calibrated.

@@ -67,8 +67,6 @@ ratings:
   - {method: containment, corridor: published_force_deflection, weight: 0.2}
 injury_criteria:
   - {criterion: chest_deflection, channels: [deflection]}
-gate:
-  threshold: 0.7
 notes: >
   6.5 m/s is the group label of the data file, not a run speed: individual run speeds differ
   within a group. Run speeds in the SAFER injury tables: 5: 6.48 m/s, 7: 6.73 m/s, 9: 6.71 m/s.
@@ -79,6 +77,3 @@ notes: >
   file. The chest_deflection criterion's 63 mm limit is FMVSS 208's frontal Hybrid III value;
   Viano's own lateral tolerances (C = 38 %, VC = 1.47 m/s for 25 % risk) need the chest's half-
   breadth, which the reference data does not give.
-  Gate: a regression guard about 0.1 below the score of the uncalibrated lateral parameters (0.81
-  when the test was added); the lateral parameters are the Lobdell frontal values, not yet
-  calibrated.

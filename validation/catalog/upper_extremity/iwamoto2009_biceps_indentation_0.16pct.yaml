@@ -49,10 +49,8 @@ corridors:
         band a tolerance the user states (literature 003 accepted +-15 %)
     description: the volunteer's force-indentation curve at 0.16 % activation (not public)
 ratings:
-  - {method: iso18571, corridor: force_indentation, weight: 0.5}
+  - {method: iso18571_band, corridor: force_indentation, weight: 0.5}
   - {method: containment, corridor: force_indentation, weight: 0.5}
-gate:
-  threshold: 0.5
 notes: >
   No public numeric data are known (reference README, "Tests without public data"): the test runs
   and is reported "not rated: no corridor data" until the curve is put where missing_data says.

@@ -1,0 +1,38 @@
+# The gate's policy for the whole catalog (docs/gate.md). Thresholds state a policy, never a
+# model's current score: every test must reach the ISO/TS 18571 grade boundary "fair"; a test's
+# own threshold needs its own reason (its `gate:` block). Regression protection comes from the
+# baseline or the history (`biofid gate --max-drop`).
+threshold: 0.58
+reason: the ISO/TS 18571 grade boundary "fair" (R > 0.58)
+# Tests the team knows the model fails, each with the model's limitation that makes it fail.
+# They show as "known failure" in the report, the gate table and JUnit (skipped); one that
+# passes fails the gate until it is taken off this list.
+known_failures:
+  - test: harden2021_tibia_lateral_bending
+    reason: >
+      quasi-static bone model, dynamic test: at 6 m/s the tibia's inertia dominates the measured
+      support force, which the model (bending resistance only) does not represent
+  - test: kent2004_tabletop_hub
+    reason: >
+      loading rate unknown (not in the reference data; biofid assumes 1 m/s) and the thorax
+      parameters are calibrated to hub impacts only, not to table-top loading
+  - test: kent2004_tabletop_belt
+    reason: >
+      loading rate unknown (not in the reference data; biofid assumes 1 m/s) and the thorax
+      parameters are calibrated to hub impacts only, not to belt loading
+  - test: kent2004_tabletop_double_belt
+    reason: >
+      loading rate unknown (not in the reference data; biofid assumes 1 m/s) and the thorax
+      parameters are calibrated to hub impacts only, not to double-belt loading
+  - test: viano1989_lateral_abdomen_4.8ms
+    reason: >
+      lateral abdomen not calibrated (its parameters are the Lobdell frontal values); 4.8 m/s is
+      the group label of runs at 3.8 to 6.1 m/s, which one run speed does not represent
+  - test: viano1989_lateral_pelvis_5.2ms
+    reason: >
+      pelvis not calibrated: its parameters are order-of-magnitude assumptions
+      (solver/models/am50.yaml); the model is too soft and too slow
+  - test: viano1989_lateral_pelvis_9.8ms
+    reason: >
+      pelvis not calibrated: its parameters are order-of-magnitude assumptions
+      (solver/models/am50.yaml); the model is too soft and too slow
