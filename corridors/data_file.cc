@@ -10,6 +10,7 @@
 
 #include "core/csv.h"
 #include "core/diagnostics.h"
+#include "core/draft_fields.h"
 #include "core/interpolate.h"
 #include "core/yaml_archive.h"
 #include "core/yaml_locator.h"
@@ -436,6 +437,8 @@ DataFile LoadDataFileAt(const std::filesystem::path& file, int depth) {
   Diagnostics diag;
   const std::string side = sidecar.string();
   const YAML::Node root = LoadYamlFile(sidecar, &diag);
+  // a sidecar drafted by `biofid import` is reported field by field until it is filled in
+  if (AddDraftFields(root, side, &diag) > 0) diag.ThrowIfAny();
   if (diag.empty()) out.provenance = ReadYaml<Provenance>(root, side, &diag);
   diag.ThrowIfAny();
   const YamlLocator at(root, side);

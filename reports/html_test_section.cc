@@ -204,8 +204,13 @@ std::string RenderHtmlTestSection(const CaseResult& t,
       h += fmt::format("<p class=\"meta\">Threshold: {}</p>\n", EscapeXml(t.gate.threshold_reason));
     }
   }
-  if (!t.error.empty())
+  if (t.status == CaseStatus::kNotRun) {
+    h += fmt::format("<p class=\"meta\">Not run: {}</p>\n", EscapeXml(t.error));
+  } else if (!t.error.empty()) {
     h += fmt::format("<p class=\"error\">Errored: {}</p>\n", EscapeXml(t.error));
+  }
+  for (const auto& w : t.warnings)
+    h += fmt::format("<p class=\"meta\"><i>Responses: {}</i></p>\n", EscapeXml(w));
   h += fmt::format("<p><b>Citation.</b> {}</p>\n<p><b>Setup.</b> {}</p>\n",
                    CitationHtml(t.citation),
                    EscapeXml(t.setup));

@@ -89,4 +89,12 @@ std::string GateNote(const validation::CaseResult& t) {
   return t.gate.enabled ? "" : " (not gated)";
 }
 
+std::string ModelText(const validation::ModelIdentity& model) {
+  if (model.name.empty()) return "unknown model";
+  std::string text = model.name;
+  if (!model.version.empty()) text += " " + model.version;
+  if (!model.source.empty()) text += " (" + model.source + ")";
+  return text;
+}
+
 }  // namespace biofid::reports

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/check.h"
+
 namespace biofid::reports {
 namespace {
 
@@ -13,9 +15,9 @@ using nlohmann::json;
 using validation::CaseResult;
 
 // JSON has no NaN: a non-finite number would be written as null and read back as 0, a silently
-// wrong number. Results never hold one (ratings guarantee finite scores); this is the check.
+// wrong number. Results never hold one (ratings guarantee finite scores): one is a bug.
 double Finite(double v, const char* what) {
-  if (!std::isfinite(v)) throw std::logic_error(fmt::format("non-finite {} in results", what));
+  BIOFID_CHECK(std::isfinite(v)) << "non-finite " << what << " in results";
   return v;
 }
 
@@ -194,6 +196,7 @@ json CaseJson(const CaseResult& c) {
               {"known_failure", c.gate.known_failure}}},
             {"status", validation::StatusName(c.status)},
             {"error", c.error},
+            {"warnings", c.warnings},
             {"processing", processing},
             {"time_origin", c.time_origin},
             {"channels", channels},
@@ -228,6 +231,12 @@ std::string ResultsToJson(const RunResult& run) {
   json j = {{"schema", "biofid-results"},
             {"schema_version", run.schema_version},
             {"run_id", run.run_id},
+            {"model",
+             {{"name", run.model.name},
+              {"version", run.model.version},
+              {"description", run.model.description},
+              {"source", run.model.source}}},
+            {"responses", run.responses},
             {"biofid_version", run.biofid_version},
             {"commit", run.commit},
             {"created", run.created},
@@ -242,7 +251,8 @@ std::string ResultsToJson(const RunResult& run) {
               {"passed", n.passed},
               {"failed", n.failed},
               {"not_rated", n.not_rated},
-              {"errored", n.errored}}},
+              {"errored", n.errored},
+              {"not_run", n.not_run}}},
             {"tests", tests}};
   return j.dump(1) + "\n";
 }
