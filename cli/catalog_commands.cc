@@ -154,12 +154,12 @@ void AddSchemaCommand(CLI::App& app, int* exit_code) {
           *responses ? validation::ResponseSetSchemaJson()
           : *gate    ? MakeJsonSchema<validation::GatePolicy>(
                         "biofid catalog gate policy", "https://biofid.example/schema/gate.json")
-                              .dump(2) +
-                          "\n"
-                     : MakeJsonSchema<validation::TestCase>(
-                           "biofid catalog test case", "https://biofid.example/schema/test-case.json")
-                               .dump(2) +
-                           "\n";
+                            .dump(2) +
+                        "\n"
+                  : MakeJsonSchema<validation::TestCase>(
+                        "biofid catalog test case", "https://biofid.example/schema/test-case.json")
+                            .dump(2) +
+                        "\n";
       if (out->empty()) {
         std::cout << text;
       } else {

@@ -87,7 +87,7 @@ double TimeOption(const std::string& text, const char* option) {
 }
 
 // "START..END", either side optional.
-validation::RatingWindow WindowOption(const std::string& text) {
+validation::RatingWindowSpec WindowOption(const std::string& text) {
   const size_t dots = text.find("..");
   if (dots == std::string::npos) {
     ThrowInputError({.key = "--window",
@@ -95,7 +95,7 @@ validation::RatingWindow WindowOption(const std::string& text) {
                      .rule = "must be START..END",
                      .fix = "e.g. 'reference..response_peak' or '0 ms..20 ms'"});
   }
-  validation::RatingWindow w;
+  validation::RatingWindowSpec w;
   const std::string a = text.substr(0, dots), b = text.substr(dots + 2);
   if (!a.empty()) w.start = a;
   if (!b.empty()) w.end = b;

@@ -70,6 +70,12 @@ std::string ScoreTableHtml(const CaseResult& t) {
     }
     subs += "</table>";
     std::string how = EscapeXml(r.result->summary);
+    if (r.rated) {
+      how += fmt::format("<br>rated {:.4g} ms to {:.4g} ms (window {})",
+                         1e3 * r.rated->start,
+                         1e3 * r.rated->end,
+                         EscapeXml(r.rated->rule));
+    }
     for (const auto& w : r.result->warnings) how += "<br><i>warning: " + EscapeXml(w) + "</i>";
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{:g}</td><td>{:.3f}</td><td>{}</td><td>{}</td><td>{}</td></"
@@ -142,6 +148,10 @@ std::string TrendHtml(const CaseResult& t,
 
 std::string ProvenanceHtml(const CaseResult& t) {
   std::string h = "<details><summary>Corridor data and provenance</summary><ul>\n";
+  if (!t.time_origin.empty()) {
+    h += fmt::format("<li><b>Time origin</b>: {} (the model and every record alike)</li>\n",
+                     EscapeXml(t.time_origin));
+  }
   for (const auto& c : t.corridors) {
     h += fmt::format(
         "<li><b>{}</b> ({}): {}", EscapeXml(c.id), EscapeXml(c.kind), EscapeXml(c.description));
@@ -158,9 +168,24 @@ std::string ProvenanceHtml(const CaseResult& t) {
                          EscapeXml(p.source.commit.substr(0, 12)),
                          EscapeXml(p.source.path));
       }
+      if (p.source.supplement) {
+        h += fmt::format(", supplement of {}: {} ({})",
+                         EscapeXml(p.source.supplement->of),
+                         EscapeXml(p.source.supplement->file),
+                         EscapeXml(p.source.supplement->doi.empty() ? p.source.supplement->url
+                                                                    : p.source.supplement->doi));
+      }
+      if (p.source.digitised) {
+        h += fmt::format(", digitised from {} with {}",
+                         EscapeXml(p.source.digitised->figure),
+                         EscapeXml(p.source.digitised->tool));
+      }
+      if (!p.source.page.empty()) h += fmt::format(", {}", EscapeXml(p.source.page));
       h += fmt::format("<br>Licence: {}", EscapeXml(p.licence));
       if (!p.notes.empty()) h += fmt::format("<br>Notes: {}", EscapeXml(p.notes));
     }
+    for (const auto& step : c.transformations)
+      h += fmt::format("<br>Transformed on load: {}", EscapeXml(step));
     if (!c.unavailable.empty()) h += fmt::format("<br><i>{}</i>", EscapeXml(c.unavailable));
     h += "</li>\n";
   }

@@ -204,5 +204,27 @@ TEST_CASE("plot lines are relative path data that land on every drawn point with
   }
 }
 
+TEST_CASE("a known failure, the rated window, the time origin and transformations are shown") {
+  RunResult run = testing::MakeSampleRun();
+  validation::CaseResult& t = run.tests[1];  // x-y specimens, below its threshold
+  t.gate.enabled = false;
+  t.gate.known_failure = "quasi-static bone model, dynamic test";
+  t.time_origin = "t = 0 where |force| first reaches 0.5 kN";
+  REQUIRE(!t.ratings.empty());
+  REQUIRE(t.ratings[0].result);
+  t.ratings[0].rated =
+      validation::RatedSpan{.start = 0.002, .end = 0.0315, .rule = "reference .. response_peak"};
+  REQUIRE(!t.corridors.empty());
+  t.corridors[0].transformations = {"every curve sorted by x (the sidecar's sort_by_x)"};
+  const std::string s = SectionOf(RenderHtmlReport(run), t.id);
+  REQUIRE_FALSE(s.empty());
+  CHECK_THAT(s, Contains("badge known_failure\">known failure</span>"));
+  CHECK_THAT(s, Contains("known failure: quasi-static bone model, dynamic test"));
+  CHECK(s.find(">passed<") == std::string::npos);
+  CHECK_THAT(s, Contains("rated 2 ms to 31.5 ms (window reference .. response_peak)"));
+  CHECK_THAT(s, Contains("Time origin</b>: t = 0 where |force| first reaches 0.5 kN"));
+  CHECK_THAT(s, Contains("Transformed on load: every curve sorted by x"));
+}
+
 }  // namespace
 }  // namespace biofid::reports

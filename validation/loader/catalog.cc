@@ -388,7 +388,7 @@ class TestCaseChecker {
 
   // A rating window's bounds are keywords or times; response_failure needs `fractured`.
   void CheckWindow(const TestCase& s,
-                   const std::optional<RatingWindow>& w,
+                   const std::optional<RatingWindowSpec>& w,
                    std::vector<std::string> where,
                    const std::string& key) {
     if (!w) return;

@@ -82,7 +82,7 @@ void Interval::Serialize(A* a) {
 }
 
 template <class A>
-void RatingWindow::Serialize(A* a) {
+void RatingWindowSpec::Serialize(A* a) {
   a->Visit("start",
            &start,
            {.doc = "where the rated span starts: reference (default), response, or a time"});

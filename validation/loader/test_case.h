@@ -78,7 +78,7 @@ struct Interval {
 //   end:   reference (default), response, response_peak (the response's largest magnitude),
 //          response_failure (the test's `fractured` channel reaches 1; the reference's end when
 //          it never does), or a time.
-struct RatingWindow {
+struct RatingWindowSpec {
   std::optional<std::string> start;
   std::optional<std::string> end;
   template <class A>
@@ -102,7 +102,7 @@ struct Processing {
   std::optional<double> sample_interval;  // s, common grid for rating
   std::optional<Interval> interval;       // evaluation interval (absent: the whole response)
   std::optional<TimeOrigin> time_origin;  // absent: t = 0 of the simulation and of the records
-  std::optional<RatingWindow> window;     // every rating's window (absent: the reference's span)
+  std::optional<RatingWindowSpec> window;  // every rating's window (absent: the reference's span)
   template <class A>
   void Serialize(A* a);
 };
@@ -151,7 +151,7 @@ struct RatingSpec {
   std::string corridor;  // a corridor id
   double weight = 1.0;
   std::map<std::string, std::string> options;  // method options, checked by the method
-  std::optional<RatingWindow> window;          // absent: processing.window, else the reference's
+  std::optional<RatingWindowSpec> window;      // absent: processing.window, else the reference's
   template <class A>
   void Serialize(A* a);
 };

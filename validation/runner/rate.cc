@@ -95,7 +95,7 @@ WindowBound Bound(const std::optional<std::string>& text, bool is_end, const std
 
 }  // namespace
 
-std::optional<RatingWindow> WindowOf(const RatingSpec& spec, const Processing& processing) {
+std::optional<RatingWindowSpec> WindowOf(const RatingSpec& spec, const Processing& processing) {
   if (spec.window) return spec.window;
   return processing.window;
 }
@@ -133,7 +133,7 @@ RatingOutcome RateOne(const RatingSpec& spec,
     span = std::pair{target.reference->time.front(), target.reference->time.back()};
   }
   const ChannelResult* failure = Find(channels, "fractured");
-  const std::optional<RatingWindow>& declared = context.window;
+  const std::optional<RatingWindowSpec>& declared = context.window;
   const WindowBound start = Bound(declared ? declared->start : std::nullopt, false, context.origin);
   const WindowBound end = Bound(declared ? declared->end : std::nullopt, true, context.origin);
   const ResolvedWindow w = ResolveWindow(start,

@@ -27,9 +27,9 @@ struct RatingTarget {
 };
 
 struct RatingContext {
-  std::string origin;                   // the test's file (or "biofid score"), for messages
-  std::optional<RatingWindow> window;   // the rating's, else the test's; absent: the reference's
-  std::vector<std::string> prescribed;  // channels the setup prescribes (not scored)
+  std::string origin;                      // the test's file (or "biofid score"), for messages
+  std::optional<RatingWindowSpec> window;  // the rating's, else the test's; absent: the reference's
+  std::vector<std::string> prescribed;     // channels the setup prescribes (not scored)
 };
 
 // Rates; an InputError from the method (e.g. a response too short for it) propagates. @pre the
@@ -40,6 +40,6 @@ RatingOutcome RateOne(const RatingSpec& spec,
                       const RatingContext& context);
 
 // The window a rating uses: its own, else the test's `processing.window`.
-std::optional<RatingWindow> WindowOf(const RatingSpec& spec, const Processing& processing);
+std::optional<RatingWindowSpec> WindowOf(const RatingSpec& spec, const Processing& processing);
 
 }  // namespace biofid::validation

@@ -79,39 +79,39 @@ TEST_CASE("the default window is the reference's span: a peak after it is not ta
       RateOne(peak,
               {.corridor = &band},
               channels,
-              {.origin = "t.yaml", .window = RatingWindow{.start = {}, .end = "response"}});
+              {.origin = "t.yaml", .window = RatingWindowSpec{.start = {}, .end = "response"}});
   CHECK_THAT(Sub(*all.result, "peak_value_si"), WithinAbs(9000.0, 1e-6));
   CHECK_THAT(all.rated->end, WithinAbs(0.1, 1e-12));
   CHECK(all.result->parameters_hash != in.result->parameters_hash);
   // to the response's peak, before the reference's end: the half-sine's crest at 30 ms
-  const RatingOutcome to_peak =
-      RateOne({.method = "iso18571", .corridor = "band"},
-              {.corridor = &band},
-              channels,
-              {.origin = "t.yaml", .window = RatingWindow{.start = {}, .end = "response_peak"}});
+  const RatingOutcome to_peak = RateOne(
+      {.method = "iso18571", .corridor = "band"},
+      {.corridor = &band},
+      channels,
+      {.origin = "t.yaml", .window = RatingWindowSpec{.start = {}, .end = "response_peak"}});
   CHECK_THAT(to_peak.rated->end, WithinAbs(0.03, 1e-4));
 }
 
 TEST_CASE("a window that cannot be resolved is bad input naming the key") {
   const std::vector<ChannelResult> channels = {Force()};
   const CorridorResult band = Band();
+  CHECK_THROWS_WITH(RateOne({.method = "peak", .corridor = "band"},
+                            {.corridor = &band},
+                            channels,
+                            {.origin = "t.yaml",
+                             .window = RatingWindowSpec{.start = {}, .end = "response_failure"}}),
+                    Contains("fractured"));
   CHECK_THROWS_WITH(
       RateOne({.method = "peak", .corridor = "band"},
               {.corridor = &band},
               channels,
-              {.origin = "t.yaml", .window = RatingWindow{.start = {}, .end = "response_failure"}}),
-      Contains("fractured"));
-  CHECK_THROWS_WITH(
-      RateOne({.method = "peak", .corridor = "band"},
-              {.corridor = &band},
-              channels,
-              {.origin = "t.yaml", .window = RatingWindow{.start = "40 ms", .end = "20 ms"}}),
+              {.origin = "t.yaml", .window = RatingWindowSpec{.start = "40 ms", .end = "20 ms"}}),
       Contains("t.yaml"));
   CHECK_THROWS_WITH(
       RateOne({.method = "peak", .corridor = "band"},
               {.corridor = &band},
               channels,
-              {.origin = "t.yaml", .window = RatingWindow{.start = "soon", .end = {}}}),
+              {.origin = "t.yaml", .window = RatingWindowSpec{.start = "soon", .end = {}}}),
       Contains("window.start"));
 }
 

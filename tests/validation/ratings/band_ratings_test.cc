@@ -11,6 +11,7 @@
 #include "validation/ratings/iso18571.h"
 #include "validation/ratings/peak.h"
 #include "validation/ratings/rate.h"
+#include "validation/ratings/xy_path.h"
 
 namespace biofid::validation {
 namespace {
@@ -311,6 +312,55 @@ TEST_CASE("a response that covers only part of the corridor is rated there, with
   REQUIRE_FALSE(r.warnings.empty());
   CHECK_THAT(r.warnings.front(), Contains("covers only"));
   CHECK(Sub(r, "samples") == 301);
+}
+
+TEST_CASE("a band built from specimens takes its peak-time target from the specimens' peaks") {
+  // three specimens peaking at 20, 25 and 30 ms; their mean -+ SD band peaks at one instant
+  corridors::SpecimenSet set{.time_history = true};
+  for (double delay : {-0.005, 0.0, 0.005})
+    set.curves.push_back(AsCurve(Pulse(1.0, delay), 0, "s"));
+  const Signal mean = Pulse(1.0, 0);
+  const Corridor band = TimeBandAround(mean, 100.0, true);
+  const Signal late = Pulse(1.0, 0.003);  // peaks at 28 ms: 12 % after the band's peak
+  const RatingResult from_band = Rate("peak", {.response = &late, .corridor = &band}, {});
+  const RatingResult from_specimens =
+      Rate("peak", {.response = &late, .corridor = &band, .specimens = &set}, {});
+  CHECK(Sub(from_band, "peak_time") < 1.0);
+  CHECK(Sub(from_specimens, "peak_time") == 1.0);  // inside 25 ms -+ 5 ms
+  CHECK(from_specimens.parameters_hash != from_band.parameters_hash);
+}
+
+TEST_CASE("an x-y end cap that curls back in x by digitising noise stays a loading corridor") {
+  // loading band y ~ x^1.5 to 50 mm; both boundaries end curling back by 0.4 mm at full force
+  Curve lo{.name = "lo", .x_dimension = Dimension::Length(), .y_dimension = Dimension::Force()};
+  Curve hi = lo;
+  hi.name = "hi";
+  for (int i = 0; i <= 50; ++i) {
+    const double x = 0.001 * i, y = 5000 * std::pow(i / 50.0, 1.5);
+    lo.x.push_back(x), lo.y.push_back(0.9 * y);
+    hi.x.push_back(x), hi.y.push_back(1.1 * y);
+  }
+  lo.x.push_back(0.0496), lo.y.push_back(0.9 * 4990);
+  hi.x.push_back(0.0496), hi.y.push_back(1.1 * 4990);
+  corridors::XyBand xy{.lower = lo, .upper = hi};
+  CHECK(RatedPartOf(xy) == corridors::XyPart::kLoading);
+  // a response inside the band while loading, then unloading to zero (outside the band)
+  Curve response{
+      .name = "r", .x_dimension = Dimension::Length(), .y_dimension = Dimension::Force()};
+  for (int i = 0; i <= 50; ++i) {
+    response.x.push_back(0.001 * i), response.y.push_back(5000 * std::pow(i / 50.0, 1.5));
+  }
+  for (int i = 49; i >= 0; --i) response.x.push_back(0.001 * i), response.y.push_back(100.0 * i);
+  const Corridor c{.id = "fd",
+                   .x_dimension = Dimension::Length(),
+                   .y_dimension = Dimension::Force(),
+                   .shape = xy};
+  CHECK(Rate("containment", {.response_xy = &response, .corridor = &c}, {}).score == 1.0);
+  // declared as covering unloading, the unloading is rated (and is outside the band)
+  Corridor declared = c;
+  std::get<corridors::XyBand>(declared.shape).rated_part = corridors::XyPart::kLoadingAndUnloading;
+  CHECK(RatedPartOf(std::get<corridors::XyBand>(declared.shape)) ==
+        corridors::XyPart::kLoadingAndUnloading);
 }
 
 }  // namespace
