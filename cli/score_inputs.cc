@@ -324,7 +324,11 @@ ScoreCandidate ReadScoreCandidate(const std::string& file, const ScoreInputOptio
       Signal s{.name = i == 0 ? "x" : "y", .dimension = vu.dimension, .time = {}, .value = {}};
       for (double t : raw.time) s.time.push_back(t * tu.factor);
       for (double v : raw.value) s.value.push_back(v * vu.factor);
-      (i == 0 ? c.x : c.y) = s;
+      if (i == 0) {
+        c.x = std::move(s);
+      } else {
+        c.y = std::move(s);
+      }
     }
     if (c.x->size() != c.y.size()) {
       ThrowInputError(
