@@ -96,10 +96,12 @@ void AddLintCommand(CLI::App& app, int* exit_code) {
     *exit_code = RunGuarded([&] {
       Diagnostics diag = CheckDataProvenance(CatalogOptionsOf(*args).data_root / "corridors/data");
       size_t tests = 0;
+      validation::GatePolicy policy;
       std::optional<validation::Catalog> catalog;
       try {
         catalog = Load(*args);
         tests = catalog->tests.size();
+        policy = catalog->gate_policy;
       } catch (const InputError& e) {
         for (const auto& d : e.diagnostics()) diag.Add(d);
       }
@@ -120,6 +122,14 @@ void AddLintCommand(CLI::App& app, int* exit_code) {
           responses->empty()
               ? ""
               : fmt::format("; the response set {} ({} tests) reads whole", *responses, covered));
+      if (!policy.file.empty()) {
+        fmt::print("gate policy {}: threshold {:.2f} ({}), {} known failure{}\n",
+                   policy.file,
+                   policy.threshold,
+                   policy.reason,
+                   policy.known_failures.size(),
+                   policy.known_failures.size() == 1 ? "" : "s");
+      }
       return kExitOk;
     });
   });
@@ -128,21 +138,28 @@ void AddLintCommand(CLI::App& app, int* exit_code) {
 void AddSchemaCommand(CLI::App& app, int* exit_code) {
   auto* sub = app.add_subcommand(
       "schema",
-      "Print the JSON Schema of catalog test cases (or, with --responses, of responses.yaml)");
+      "Print the JSON Schema of catalog test cases (or, with --responses, of responses.yaml; with "
+      "--gate, of gate.yaml)");
   auto out = std::make_shared<std::string>();
   auto responses = std::make_shared<bool>(false);
+  auto gate = std::make_shared<bool>(false);
   sub->add_option("--out", *out, "write to this file instead of standard output");
   sub->add_flag("--responses",
                 *responses,
                 "the schema of a response set's responses.yaml (validation/responses/schema.json)");
-  sub->callback([out, responses, exit_code] {
+  sub->add_flag("--gate", *gate, "the schema of the catalog's gate policy, gate.yaml");
+  sub->callback([out, responses, gate, exit_code] {
     *exit_code = RunGuarded([&] {
-      const std::string text = *responses ? validation::ResponseSetSchemaJson()
-                                          : MakeJsonSchema<validation::TestCase>(
-                                                "biofid catalog test case",
-                                                "https://biofid.example/schema/test-case.json")
-                                                    .dump(2) +
-                                                "\n";
+      const std::string text =
+          *responses ? validation::ResponseSetSchemaJson()
+          : *gate    ? MakeJsonSchema<validation::GatePolicy>(
+                        "biofid catalog gate policy", "https://biofid.example/schema/gate.json")
+                            .dump(2) +
+                        "\n"
+                  : MakeJsonSchema<validation::TestCase>(
+                        "biofid catalog test case", "https://biofid.example/schema/test-case.json")
+                            .dump(2) +
+                        "\n";
       if (out->empty()) {
         std::cout << text;
       } else {

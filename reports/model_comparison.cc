@@ -256,7 +256,7 @@ std::string Section(const std::vector<ComparedRun>& runs,
       EscapeXml(t.body_region),
       EscapeXml(t.subject_type),
       t.gate.threshold,
-      t.gate.enabled ? "" : " (not gated)",
+      GateNote(t),
       EscapeXml(t.file));
   if (!t.citation.title.empty()) {
     h += fmt::format("<p><b>Citation.</b> {}</p>\n", CitationLine(t.citation));

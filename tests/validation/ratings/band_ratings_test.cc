@@ -11,6 +11,7 @@
 #include "validation/ratings/iso18571.h"
 #include "validation/ratings/peak.h"
 #include "validation/ratings/rate.h"
+#include "validation/ratings/xy_path.h"
 
 namespace biofid::validation {
 namespace {
@@ -60,10 +61,26 @@ double Sub(const RatingResult& r, const std::string& name) {
   return 0;
 }
 
+TEST_CASE("iso18571 against a band rates its published mean exactly as the standard does") {
+  const Signal ref = Pulse(1.0, 0), cand = Pulse(1.15, 1e-3);
+  // a band much wider than the standard's inner corridor: the standard ignores the band
+  const Corridor c = TimeBandAround(ref, 0.4 * 3000.0, true);
+  const RatingResult iso = Rate("iso18571", {.response = &cand, .corridor = &c}, {});
+  const RatingResult plain = RateIso18571(ref, cand, {});
+  for (const char* k : {"Z", "EP", "EM", "ES", "R"}) {
+    INFO(k);
+    CHECK(Sub(iso, k) == Sub(plain, k));
+  }
+  CHECK_THAT(iso.parameters, Contains("reference_curve=mean"));
+  // the band variant is a different number under a different name
+  const RatingResult band = Rate("iso18571_band", {.response = &cand, .corridor = &c}, {});
+  CHECK(Sub(band, "Z") > Sub(iso, "Z"));
+}
+
 TEST_CASE("a band equal to the standard's inner corridor rates as the standard does") {
   const Signal ref = Pulse(1.0, 0), cand = Pulse(1.15, 1e-3);
   const Corridor c = TimeBandAround(ref, 0.05 * 3000.0, true);
-  const RatingResult band = Rate("iso18571", {.response = &cand, .corridor = &c}, {});
+  const RatingResult band = Rate("iso18571_band", {.response = &cand, .corridor = &c}, {});
   const RatingResult plain = RateIso18571(ref, cand, {});
   for (const char* k : {"Z", "EP", "EM", "ES", "R"}) {
     INFO(k);
@@ -77,9 +94,17 @@ TEST_CASE("inside the band the corridor score is 1, the midline is the reference
   const Signal ref = Pulse(1.0, 0);
   const Corridor c = TimeBandAround(ref, 600.0, false);
   const Signal inside = Pulse(1.1, 0);  // at most 300 N from the midline
-  const RatingResult r = Rate("iso18571", {.response = &inside, .corridor = &c}, {});
+  const RatingResult r = Rate("iso18571_band", {.response = &inside, .corridor = &c}, {});
   CHECK(Sub(r, "Z") == 1.0);
   CHECK_THAT(r.parameters, Contains("reference_curve=midline"));
+  // the standard has no reference curve in a band without a mean: it refuses, unless asked
+  CHECK_THROWS_WITH(Rate("iso18571", {.response = &inside, .corridor = &c}, {}),
+                    Contains("no mean curve") && Contains("iso18571_band"));
+  const RatingResult mid =
+      Rate("iso18571", {.response = &inside, .corridor = &c}, {{"reference", "midline"}});
+  CHECK_THAT(mid.parameters,
+             Contains("reference_curve=midline") && Contains("not a published mean"));
+  CHECK(Sub(mid, "Z") < 1.0);
   const RatingResult k = Rate("containment", {.response = &inside, .corridor = &c}, {});
   CHECK(k.score == 1.0);
 }
@@ -182,7 +207,7 @@ TEST_CASE("x-y bands: containment and ISO/TS 18571 along arc length") {
                    .y_dimension = Dimension::Force(),
                    .shape = corridors::XyBand{.lower = lo, .upper = hi}};
   CHECK(Rate("containment", {.response_xy = &mid, .corridor = &c}, {}).score == 1.0);
-  const RatingResult iso = Rate("iso18571", {.response_xy = &mid, .corridor = &c}, {});
+  const RatingResult iso = Rate("iso18571_band", {.response_xy = &mid, .corridor = &c}, {});
   CHECK(Sub(iso, "Z") == 1.0);
   // the midline (lower and upper each resampled along their own arc length) is close to mid
   CHECK(iso.score > 0.99);
@@ -190,14 +215,15 @@ TEST_CASE("x-y bands: containment and ISO/TS 18571 along arc length") {
   // with mid as the published mean, the response is the reference: every score 1
   Corridor with_mean = c;
   std::get<corridors::XyBand>(with_mean.shape).mean = mid;
-  const RatingResult exact = Rate("iso18571", {.response_xy = &mid, .corridor = &with_mean}, {});
+  const RatingResult exact =
+      Rate("iso18571_band", {.response_xy = &mid, .corridor = &with_mean}, {});
   CHECK_THAT(exact.score, WithinAbs(1.0, 1e-12));
   CHECK_THAT(exact.parameters, Contains("phase=none"));
   CHECK_THAT(iso.parameters, Contains("normalised_arc_length"));
   // a stiffer response leaves the band
   Curve stiff = mid;
   for (double& y : stiff.y) y *= 1.3;
-  const RatingResult s = Rate("iso18571", {.response_xy = &stiff, .corridor = &c}, {});
+  const RatingResult s = Rate("iso18571_band", {.response_xy = &stiff, .corridor = &c}, {});
   CHECK(Sub(s, "Z") < 1.0);
   CHECK(s.score < iso.score);
   const RatingResult pk = Rate("peak", {.response_xy = &stiff, .corridor = &c}, {});
@@ -286,6 +312,55 @@ TEST_CASE("a response that covers only part of the corridor is rated there, with
   REQUIRE_FALSE(r.warnings.empty());
   CHECK_THAT(r.warnings.front(), Contains("covers only"));
   CHECK(Sub(r, "samples") == 301);
+}
+
+TEST_CASE("a band built from specimens takes its peak-time target from the specimens' peaks") {
+  // three specimens peaking at 20, 25 and 30 ms; their mean -+ SD band peaks at one instant
+  corridors::SpecimenSet set{.time_history = true};
+  for (double delay : {-0.005, 0.0, 0.005})
+    set.curves.push_back(AsCurve(Pulse(1.0, delay), 0, "s"));
+  const Signal mean = Pulse(1.0, 0);
+  const Corridor band = TimeBandAround(mean, 100.0, true);
+  const Signal late = Pulse(1.0, 0.003);  // peaks at 28 ms: 12 % after the band's peak
+  const RatingResult from_band = Rate("peak", {.response = &late, .corridor = &band}, {});
+  const RatingResult from_specimens =
+      Rate("peak", {.response = &late, .corridor = &band, .specimens = &set}, {});
+  CHECK(Sub(from_band, "peak_time") < 1.0);
+  CHECK(Sub(from_specimens, "peak_time") == 1.0);  // inside 25 ms -+ 5 ms
+  CHECK(from_specimens.parameters_hash != from_band.parameters_hash);
+}
+
+TEST_CASE("an x-y end cap that curls back in x by digitising noise stays a loading corridor") {
+  // loading band y ~ x^1.5 to 50 mm; both boundaries end curling back by 0.4 mm at full force
+  Curve lo{.name = "lo", .x_dimension = Dimension::Length(), .y_dimension = Dimension::Force()};
+  Curve hi = lo;
+  hi.name = "hi";
+  for (int i = 0; i <= 50; ++i) {
+    const double x = 0.001 * i, y = 5000 * std::pow(i / 50.0, 1.5);
+    lo.x.push_back(x), lo.y.push_back(0.9 * y);
+    hi.x.push_back(x), hi.y.push_back(1.1 * y);
+  }
+  lo.x.push_back(0.0496), lo.y.push_back(0.9 * 4990);
+  hi.x.push_back(0.0496), hi.y.push_back(1.1 * 4990);
+  corridors::XyBand xy{.lower = lo, .upper = hi};
+  CHECK(RatedPartOf(xy) == corridors::XyPart::kLoading);
+  // a response inside the band while loading, then unloading to zero (outside the band)
+  Curve response{
+      .name = "r", .x_dimension = Dimension::Length(), .y_dimension = Dimension::Force()};
+  for (int i = 0; i <= 50; ++i) {
+    response.x.push_back(0.001 * i), response.y.push_back(5000 * std::pow(i / 50.0, 1.5));
+  }
+  for (int i = 49; i >= 0; --i) response.x.push_back(0.001 * i), response.y.push_back(100.0 * i);
+  const Corridor c{.id = "fd",
+                   .x_dimension = Dimension::Length(),
+                   .y_dimension = Dimension::Force(),
+                   .shape = xy};
+  CHECK(Rate("containment", {.response_xy = &response, .corridor = &c}, {}).score == 1.0);
+  // declared as covering unloading, the unloading is rated (and is outside the band)
+  Corridor declared = c;
+  std::get<corridors::XyBand>(declared.shape).rated_part = corridors::XyPart::kLoadingAndUnloading;
+  CHECK(RatedPartOf(std::get<corridors::XyBand>(declared.shape)) ==
+        corridors::XyPart::kLoadingAndUnloading);
 }
 
 }  // namespace

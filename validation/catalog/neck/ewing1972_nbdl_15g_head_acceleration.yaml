@@ -61,12 +61,10 @@ ratings:
   - {method: peak, corridor: head_angular_acceleration, weight: 0.2}
 injury_criteria:
   - {criterion: hic36, channels: [head_acceleration]}
-gate:
-  threshold: 0.5
 notes: >
   Same run as ewing1972_nbdl_15g_head_kinematics (its notes give the input and the axis
   readings). The head angular acceleration is labelled deg/s^2 by ARCGen but its magnitudes
   (1300-2300) are only plausible as rad/s^2: read as rad/s^2 (data sidecar). Accelerations are
   in space (not the sled frame); the head acceleration is the in-plane resultant (the model is
   planar). Held out of calibration/problems/nbdl_neck_controller.yaml.
-  The threshold is the catalog's common policy (0.5), as for the component tests.
+  Gated by the catalog's policy (validation/catalog/gate.yaml).

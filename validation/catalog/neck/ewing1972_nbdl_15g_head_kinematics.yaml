@@ -68,8 +68,6 @@ ratings:
   - {method: iso18571, corridor: head_cg_x, weight: 0.2}
   - {method: iso18571, corridor: head_cg_z, weight: 0.25}
   - {method: peak, corridor: head_cg_z, weight: 0.15}
-gate:
-  threshold: 0.5
 notes: >
   The input is the pointwise mean of the seven volunteers' T1 histories (the NHTSA database's
   processed data via ARCGen); the frame the head-neck rides on is accelerated by the mean T1 x
@@ -86,5 +84,5 @@ notes: >
   co-contraction to this test.
   The head x corridor is the pointwise mean -+ 1 SD: biofid's ARCGen construction of these seven
   curves returns a boundary whose last point is NaN (two volunteers rebound at 205-210 ms, the
-  others at 300 ms), a construction problem left to corridors/construction. The threshold is the
-  catalog's common policy (0.5), as for the component tests.
+  others at 300 ms), a construction problem left to corridors/construction. Gated by the catalog's
+  policy (validation/catalog/gate.yaml).

@@ -48,8 +48,6 @@ corridors:
     description: chest displacement of the volunteers (not public)
 ratings:
   - {method: cora, corridor: chest_x, weight: 1}
-gate:
-  threshold: 0.5
 notes: >
   Literature 002 copies the volunteers' curves (Figs. 13, 14) from its ref. [7]; no numbers are
   public. t = 0 of the outputs is the end of braking (frontal_sled's crash onset; this test has

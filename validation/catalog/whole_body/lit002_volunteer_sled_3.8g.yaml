@@ -84,8 +84,6 @@ ratings:
   - {method: cora, corridor: head_top_x, weight: 0.4}
   - {method: cora, corridor: t1_x, weight: 0.3}
   - {method: cora, corridor: pelvis_x, weight: 0.3}
-gate:
-  threshold: 0.5
 notes: >
   No numbers of these volunteer tests are public (reference README, section 6: "only
   abstract-level numbers"): the test runs and is reported "not rated: no corridor data" until the

@@ -68,9 +68,6 @@ ratings:
   - {method: iso18571, corridor: abdomen_deflection, weight: 0.1}
   - {method: peak, corridor: thorax_plate_force, weight: 0.05}
   - {method: peak, corridor: pelvis_trochanter_plate_force, weight: 0.05}
-gate:
-  threshold: 0.5
-  enabled: false
 notes: >
   t = 0 is the wall's contact with the subject, as in the data (the part's first plate, the
   abdomen's, touches the subject at t = 0). All times in s (data sidecar). Deflection units are not
@@ -80,6 +77,6 @@ notes: >
   notes it is much stiffer than Miller's subjects (about 10 kN wall force at 3 m/s): a miss here
   is reported as a miss. The plates' padding is represented only by the skin contacts; the
   abdomen plate offset is assumed (rig/abdomen_plate_offset). Check the 8 m/s pelvis channels
-  against the paper before drawing strong conclusions (reference README). The threshold is the
-  catalog's common policy (0.5); the gate is off because the model misses this test (docs/models.md,
-  "The sled tests against their corridors"): reported, not gated, as the Kent table-top tests.
+  against the paper before drawing strong conclusions (reference README). Gated by the
+  catalog's policy (validation/catalog/gate.yaml), where it is a known failure: the model misses
+  this test (docs/models.md, "The sled tests against their corridors").

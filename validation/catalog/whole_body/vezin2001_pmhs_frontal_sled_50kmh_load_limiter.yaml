@@ -73,8 +73,6 @@ ratings:
   - {method: cora, corridor: head_x, weight: 0.5}
 injury_criteria:
   - {criterion: hic36, channels: [head_acceleration]}
-gate:
-  threshold: 0.5
 notes: >
   No public numeric data of Vezin's tests are known (reference README, section 6: "abstract
   only"): the test runs and is reported "not rated: no corridor data" until the curves are put
