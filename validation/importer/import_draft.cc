@@ -275,10 +275,7 @@ std::string CatalogEntry(const ImportSource& src,
   d.Draft("ratings",
           "the rating methods and the corridors they rate against, e.g. "
           "[{method: iso18571, corridor: specimens}] (docs/ratings.md)");
-  y << YAML::Key << "gate" << YAML::Value << YAML::BeginMap;
-  d.Draft("threshold", "minimum score to pass: a policy, never the model's current score");
-  y << YAML::Key << "enabled" << YAML::Value << false;
-  y << YAML::EndMap;
+  // no gate block: the catalog's policy (validation/catalog/gate.yaml) gates it once it is in
   d.Value(
       "notes",
       fmt::format("Drafted by `biofid import` from load case '{}' of '{}'.", c.name, src.study));

@@ -57,7 +57,10 @@ std::vector<RatingWindow> RatingWindows(const LoadedTestCase& test, const std::s
     if (loaded == nullptr || !loaded->corridor) continue;  // no data: nothing is rated
     double t0 = 0, t1 = 0;
     if (!SpanOf(*loaded->corridor, &t0, &t1)) continue;
-    out.push_back({.start = t0,
+    // a run starts at the test's time zero: a digitised corridor that reaches left of it (Miller
+    // 2013's start a few ms before) asks nothing of a response there, and the rating rates the
+    // overlap, as for the built-in solver's response
+    out.push_back({.start = std::max(t0, 0.0),
                    .end = t1,
                    .what = fmt::format("the {} '{}' ({} rating)",
                                        loaded->kind == "time_band" ? "time band" : "specimen set",

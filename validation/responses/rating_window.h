@@ -6,7 +6,8 @@
 //    a corridor or injury criterion uses;
 //  - for every rating of a time-history corridor (a time band, or specimen time histories) on
 //    the channel, the time span the rating samples: where the band's lower, upper (and mean)
-//    curves, or all the specimens, are defined (validation/ratings/band_reference.h). Ratings of
+//    curves, or all the specimens, are defined (validation/ratings/band_reference.h), from the
+//    test's time zero at the earliest. Ratings of
 //    a peak (`peak`) and x-y corridors have none: a peak is a value, a cross-plot has no time.
 // A response covers a window when it starts no later than the window's start and ends no
 // earlier than its end, within one of its own sample intervals (the ratings' tolerance). The

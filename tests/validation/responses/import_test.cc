@@ -228,8 +228,7 @@ TEST_CASE("an imported draft, filled in, lints and rates each model's outputs") 
           {"corridors.1.construct", "{method: meansd, step: 0.1 ms}"},
           {"corridors.1.description", "the specimens"},
           {"ratings",
-           "[{method: containment, corridor: corr_t}, {method: peak, corridor: specimens}]"},
-          {"gate.threshold", "0.5"}});
+           "[{method: containment, corridor: corr_t}, {method: peak, corridor: specimens}]"}});
   FillIn(data.string() + ".provenance.yaml",
          {{"original", "Doe J. (1999) A test."},
           {"source.by", "the test"},

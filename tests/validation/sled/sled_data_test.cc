@@ -22,7 +22,7 @@ std::filesystem::path WriteJitteryFile(const testing::TestDir& dir, const std::s
   dir.Write("jitter.csv", "0, 0\n10, 5\n9.5, 6\n9.5, 8\n20, 0\n");
   dir.Write("jitter.csv.provenance.yaml",
             "original: test fixture, not data\n"
-            "source: {by: the test}\n"
+            "source: {by: the test, digitised: {tool: typed by the test, figure: none (fixture)}}\n"
             "licence: none (fixture)\n"
             "copied_from: nowhere (fixture)\n"
             "format:\n"
