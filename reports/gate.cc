@@ -215,7 +215,7 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
 
 std::string FormatGateTable(const GateVerdict& v) {
   std::vector<const GateLine*> shown;
-  int unchanged = 0;
+  int unchanged = 0, unchanged_known = 0, unchanged_unrated = 0;
   for (const auto& l : v.lines) {
     const auto change = l.change();
     const bool moved = change && std::abs(*change) >= kMovedBy;
@@ -225,6 +225,8 @@ std::string FormatGateTable(const GateVerdict& v) {
       shown.push_back(&l);
     } else {
       ++unchanged;
+      if (l.known_failure) ++unchanged_known;
+      if (l.status == "not_rated") ++unchanged_unrated;
     }
   }
   size_t width = 4;
@@ -232,12 +234,17 @@ std::string FormatGateTable(const GateVerdict& v) {
     width = std::max(width, l->rating.empty() ? l->id.size() : l->rating.size() + 4);
   std::string out;
   if (v.has_baseline && shown.empty()) {
+    // known failures and unrated tests do not fail the gate, but they did not pass either
     return fmt::format(
-        "baseline: {} · allowed drop {:.3f}\nnothing moved: {} tests passed with scores unchanged\n"
-        "gate: PASS\n",
+        "baseline: {} · allowed drop {:.3f}\nnothing moved: {} tests unchanged ({} passed, {} "
+        "known {}, {} not rated)\ngate: PASS\n",
         v.baseline_name,
         v.max_drop,
-        unchanged);
+        unchanged,
+        unchanged - unchanged_known - unchanged_unrated,
+        unchanged_known,
+        unchanged_known == 1 ? "failure" : "failures",
+        unchanged_unrated);
   }
   if (v.has_baseline) {
     out += fmt::format("baseline: {} · allowed drop {:.3f}\n", v.baseline_name, v.max_drop);

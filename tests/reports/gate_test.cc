@@ -106,6 +106,15 @@ TEST_CASE("the table shows what moved and why, and sums up the rest") {
   CHECK_THAT(table, Contains("more tests passed with scores unchanged"));
 }
 
+TEST_CASE("nothing moved counts known failures and unrated tests apart from those that passed") {
+  GateVerdict v{.passed = true, .has_baseline = true, .baseline_name = "b", .max_drop = 0.02};
+  v.lines = {{.id = "a", .status = "passed", .score = 0.9, .baseline = 0.9},
+             {.id = "k", .status = "failed", .score = 0.3, .baseline = 0.3, .known_failure = true},
+             {.id = "n", .status = "not_rated"}};
+  CHECK_THAT(FormatGateTable(v),
+             Contains("nothing moved: 3 tests unchanged (1 passed, 1 known failure, 1 not rated)"));
+}
+
 TEST_CASE("losing a score that the baseline had fails") {
   const RunResult base = CleanRun();
   RunResult run = base;
