@@ -298,7 +298,12 @@ std::string FormatGateTable(const GateVerdict& v) {
     }
   }
   if (v.has_baseline && unchanged > 0)
-    out += fmt::format("({} more tests passed with scores unchanged)\n", unchanged);
+    out += fmt::format("({} more tests unchanged: {} passed, {} known {}, {} not rated)\n",
+                       unchanged,
+                       unchanged - unchanged_known - unchanged_unrated,
+                       unchanged_known,
+                       unchanged_known == 1 ? "failure" : "failures",
+                       unchanged_unrated);
   out += v.passed
              ? "gate: PASS\n"
              : fmt::format(

@@ -103,7 +103,7 @@ TEST_CASE("the table shows what moved and why, and sums up the rest") {
   CHECK_THAT(table, Contains("-0.160"));
   CHECK_THAT(table, Contains("FAIL"));
   CHECK(table.find("sample_volunteer_neck_000") == std::string::npos);  // unchanged: summed up
-  CHECK_THAT(table, Contains("more tests passed with scores unchanged"));
+  CHECK_THAT(table, Contains("more tests unchanged: "));
 }
 
 TEST_CASE("nothing moved counts known failures and unrated tests apart from those that passed") {
