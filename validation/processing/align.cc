@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
+#include "core/time_grid.h"
 #include "validation/processing/interval.h"
 #include "validation/processing/resample.h"
 #include "validation/processing/signal_checks.h"
@@ -34,7 +35,7 @@ bool SameTimeGrid(const Signal& a, const Signal& b) {
   if (a.size() != b.size() || a.size() < 2) return false;
   const double h = (a.time.back() - a.time.front()) / static_cast<double>(a.size() - 1);
   for (size_t i = 0; i < a.size(); ++i) {
-    if (std::abs(a.time[i] - b.time[i]) > 1e-9 * h) return false;
+    if (std::abs(a.time[i] - b.time[i]) > TimeGridTolerance(h)) return false;
   }
   return true;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
+#include "core/time_grid.h"
 #include "validation/processing/signal_checks.h"
 
 namespace biofid::validation {
@@ -102,7 +103,7 @@ Signal ApplyCfc(const Signal& in, const CfcOptions& options, ProcessingLog* log)
                      .rule = "must be >= 0"});
   }
   const size_t n = in.size();
-  size_t pad = static_cast<size_t>(std::ceil(pad_duration / dt - 1e-9));
+  size_t pad = static_cast<size_t>(std::ceil(pad_duration / dt - kTimeGridSlack));
   bool capped = false;
   if ((policy == "odd_reflect" || policy == "even_reflect") && pad > n - 1) {
     pad = n - 1;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
+#include "core/time_grid.h"
 #include "validation/processing/signal_checks.h"
 
 namespace biofid::validation {
@@ -18,9 +19,7 @@ Signal CutInterval(const Signal& s, const EvaluationInterval& iv, ProcessingLog*
                      .value = fmt::format("[{} s, {} s]", iv.start, iv.end),
                      .rule = "end must be after start"});
   }
-  double h = HUGE_VAL;
-  for (size_t i = 1; i < s.size(); ++i) h = std::min(h, s.time[i] - s.time[i - 1]);
-  const double tol = 1e-9 * h;
+  const double tol = TimeGridTolerance(SmallestInterval(s.time));
   Signal out{.name = s.name, .dimension = s.dimension};
   for (size_t i = 0; i < s.size(); ++i) {
     if (s.time[i] >= iv.start - tol && s.time[i] <= iv.end + tol) {

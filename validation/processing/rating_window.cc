@@ -7,6 +7,7 @@
 
 #include "core/diagnostics.h"
 #include "core/interpolate.h"
+#include "core/time_grid.h"
 #include "core/units.h"
 
 namespace biofid::validation {
@@ -16,7 +17,7 @@ namespace {
 // bound written in ms.
 double Slack(const std::vector<double>& t) {
   if (t.size() < 2) return 1e-12;
-  return 1e-9 * (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  return TimeGridTolerance((t.back() - t.front()) / static_cast<double>(t.size() - 1));
 }
 
 }  // namespace

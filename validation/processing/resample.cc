@@ -6,21 +6,14 @@
 
 #include "core/diagnostics.h"
 #include "core/interpolate.h"
+#include "core/time_grid.h"
 #include "validation/processing/signal_checks.h"
 
 namespace biofid::validation {
 namespace {
 
-// Grid times may miss the signal's ends by round-off of their own computation.
-constexpr double kEndTol = 1e-9;
 // A grid beyond this is a mistake (0.1 ms over 10^4 s), not a request.
 constexpr double kMaxSamples = 1e8;
-
-double SmallestStep(const Signal& s) {
-  double h = HUGE_VAL;
-  for (size_t i = 1; i < s.size(); ++i) h = std::min(h, s.time[i] - s.time[i - 1]);
-  return h;
-}
 
 }  // namespace
 
@@ -29,7 +22,7 @@ Signal ResampleOnto(const Signal& in, const std::vector<double>& times, Processi
   if (times.empty()) {
     ThrowInputError({.file = in.name, .key = "resample", .rule = "the target grid is empty"});
   }
-  const double tol = kEndTol * SmallestStep(in);
+  const double tol = TimeGridTolerance(SmallestInterval(in.time));  // ends missed by round-off
   const double t0 = in.time.front();
   const double t1 = in.time.back();
   for (size_t k = 0; k < times.size(); ++k) {
@@ -83,7 +76,7 @@ Signal Resample(const Signal& in, const ResampleOptions& options, ProcessingLog*
                      .value = fmt::format("{} s", t_end),
                      .rule = fmt::format("must be >= t_start = {} s", t_start)});
   }
-  const double count = std::floor((t_end - t_start) / dt + kEndTol) + 1;
+  const double count = std::floor((t_end - t_start) / dt + kTimeGridSlack) + 1;
   if (count > kMaxSamples) {
     ThrowInputError(
         {.file = in.name,
@@ -100,7 +93,7 @@ Signal Resample(const Signal& in, const ResampleOptions& options, ProcessingLog*
   std::vector<double> times(n);
   for (size_t k = 0; k < n; ++k) times[k] = t_start + static_cast<double>(k) * dt;
   // the last grid time may exceed the signal's end by round-off only
-  const double tol = kEndTol * SmallestStep(in);
+  const double tol = TimeGridTolerance(SmallestInterval(in.time));  // ends missed by round-off
   if (times.back() > in.time.back() && times.back() <= in.time.back() + tol) {
     times.back() = in.time.back();
   }

@@ -7,6 +7,7 @@
 
 #include "core/diagnostics.h"
 #include "core/interpolate.h"
+#include "core/time_grid.h"
 #include "validation/processing/signal_checks.h"
 
 namespace biofid::validation {
@@ -19,10 +20,8 @@ void PickSamples(const Signal& response,
                  const std::string& what,
                  size_t min_samples,
                  SampledBand* b) {
-  double h = HUGE_VAL;
-  for (size_t i = 1; i < response.size(); ++i)
-    h = std::min(h, response.time[i] - response.time[i - 1]);
-  const double tol = 1e-9 * h;
+  const double h = SmallestInterval(response.time);
+  const double tol = TimeGridTolerance(h);
   for (size_t i = 0; i < response.size(); ++i) {
     if (response.time[i] >= t0 - tol && response.time[i] <= t1 + tol) {
       b->time.push_back(std::clamp(response.time[i], t0, t1));

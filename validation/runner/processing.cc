@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/interpolate.h"
+#include "core/time_grid.h"
 #include "validation/processing/cfc_filter.h"
 #include "validation/processing/time_origin.h"
 #include "validation/ratings/rating.h"
@@ -20,7 +21,7 @@ ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s,
   if (spec.sample_interval) {
     const double dt = *spec.sample_interval;
     const double t0 = s.time.front(), t1 = s.time.back();
-    const size_t n = static_cast<size_t>(std::floor((t1 - t0) / dt + 1e-9)) + 1;
+    const size_t n = static_cast<size_t>(std::floor((t1 - t0) / dt + kTimeGridSlack)) + 1;
     std::vector<double> grid(n);
     for (size_t i = 0; i < n; ++i) grid[i] = t0 + static_cast<double>(i) * dt;
     s.value = InterpolateLinearOnGrid(s.time, s.value, grid);
@@ -33,9 +34,10 @@ ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s,
   if (spec.interval && (spec.interval->start || spec.interval->end)) {
     const double a = spec.interval->start.value_or(s.time.front());
     const double b = spec.interval->end.value_or(s.time.back());
+    const double tol = TimeGridTolerance(SmallestInterval(s.time));
     ProcessedSignal<T> w;
     for (size_t i = 0; i < s.size(); ++i) {
-      if (s.time[i] >= a - 1e-12 && s.time[i] <= b + 1e-12) {
+      if (s.time[i] >= a - tol && s.time[i] <= b + tol) {
         w.time.push_back(s.time[i]);
         w.value.push_back(s.value[i]);
       }

@@ -28,7 +28,8 @@ struct ProcessedSignal {
 };
 
 // Resampling onto t_k = t_0 + k dt (k while t_k <= t_end + 1e-9 dt; end values held), then the
-// window [start - 1e-12 s, end + 1e-12 s]; steps appended to `log` when it is not null.
+// window [start, end] (within the time-grid slack, core/time_grid.h); steps appended to `log` when
+// it is not null.
 template <class T>
 ProcessedSignal<T> ResampleAndWindow(ProcessedSignal<T> s,
                                      const Processing& spec,
