@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/time_grid.h"
 #include "core/units.h"
 
 namespace biofid::reports {
@@ -64,6 +65,71 @@ PlotSeries ModelSeries(const ModelLine& m, std::vector<double> x, std::vector<do
   return s;
 }
 
+// The span of the response the ratings of corridor `id` rated (their union); none when no
+// rating of it has a result.
+std::optional<validation::RatedSpan> RatedSpanOf(const CaseResult& t, const std::string& id) {
+  std::optional<validation::RatedSpan> span;
+  for (const auto& o : t.ratings) {
+    if (o.spec.corridor != id || !o.rated) continue;
+    if (!span) {
+      span = o.rated;
+    } else {
+      span->start = std::min(span->start, o.rated->start);
+      span->end = std::max(span->end, o.rated->end);
+    }
+  }
+  return span;
+}
+
+std::vector<double> Slice(const std::vector<double>& v, size_t first, size_t end, double factor) {
+  return Scaled(std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(first),
+                                    v.begin() + static_cast<std::ptrdiff_t>(end)),
+                factor);
+}
+
+// The model's line, samples (time[i], xs[i], ys[i]): the rated part (RatedSpanOf) as the
+// model's line, the samples before and after it faint, so that the plot shows what the score
+// is about (an x-y rating's loading part, a window cut at the peak or fracture).
+void AddModelLine(const ModelLine& m,
+                  const std::vector<double>& time,
+                  const std::vector<double>& xs,
+                  const std::vector<double>& ys,
+                  const std::optional<validation::RatedSpan>& span,
+                  const Axis& ax,
+                  const Axis& ay,
+                  Plot* p) {
+  const size_t n = std::min({time.size(), xs.size(), ys.size()});
+  size_t first = 0, end = n;  // the rated samples: [first, end)
+  if (span) {
+    const double tol = TimeGridTolerance(SmallestInterval(time));
+    while (first < n && time[first] < span->start - tol) ++first;
+    end = first;
+    while (end < n && time[end] <= span->end + tol) ++end;
+  }
+  if (first == 0 && end == n) {
+    p->series.push_back(ModelSeries(m, Scaled(xs, ax.factor), Scaled(ys, ay.factor)));
+    return;
+  }
+  // each faint part shares its end sample with the rated part, so the line has no gap; the
+  // legend names a model's faint line once
+  const std::string label = m.label + " (outside the rated part)";
+  auto faint = [&](size_t from, size_t to) {
+    PlotSeries s = ModelSeries(m, Slice(xs, from, to, ax.factor), Slice(ys, from, to, ay.factor));
+    s.label = label;
+    s.width = 1;
+    s.opacity = 0.4;
+    s.in_legend = std::none_of(
+        p->series.begin(), p->series.end(), [&](const PlotSeries& q) { return q.label == label; });
+    p->series.push_back(std::move(s));
+  };
+  if (first > 0) faint(0, std::min(first + 1, n));
+  if (end > first) {
+    p->series.push_back(
+        ModelSeries(m, Slice(xs, first, end, ax.factor), Slice(ys, first, end, ay.factor)));
+  }
+  if (end < n) faint(end > 0 ? end - 1 : 0, n);
+}
+
 void AddModel(
     const ModelLine& m, const CorridorResult& c, const Axis& ax, const Axis& ay, Plot* p) {
   if (m.test == nullptr) return;
@@ -71,7 +137,7 @@ void AddModel(
   const auto* x = c.x == "time" ? y : FindChannel(*m.test, c.x);
   if (!x || !y) return;
   const auto& xs = c.x == "time" ? y->response.time : x->response.value;
-  p->series.push_back(ModelSeries(m, Scaled(xs, ax.factor), Scaled(y->response.value, ay.factor)));
+  AddModelLine(m, y->response.time, xs, y->response.value, RatedSpanOf(*m.test, c.id), ax, ay, p);
 }
 
 // The response over time (with the target box when the peak has a time) for a peak target.
@@ -101,11 +167,12 @@ void AddPeakTarget(const CaseResult& t,
                          .color = kCorridorFill,
                          .opacity = 0.35,
                          .label = "peak target ±1 SD"});
+  const Axis ax{.factor = 1e-3, .label = ""};
   for (const ModelLine& m : models) {
     const auto* r = m.test ? FindChannel(*m.test, c.y) : nullptr;
     if (r) {
-      p->series.push_back(
-          ModelSeries(m, Scaled(r->response.time, 1e-3), Scaled(r->response.value, ay.factor)));
+      const auto& time = r->response.time;
+      AddModelLine(m, time, time, r->response.value, RatedSpanOf(*m.test, c.id), ax, ay, p);
     }
   }
 }

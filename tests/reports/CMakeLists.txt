@@ -10,6 +10,7 @@ biofid_test(test_reports
     results_json_test.cc
     run_session_test.cc
     svg_plot_test.cc
+    test_plots_test.cc
   DEPENDS biofid_reports SQLite::SQLite3)
 
 # End-to-end through the biofid command.

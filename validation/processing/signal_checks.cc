@@ -27,7 +27,8 @@ double RequireUniformStep(const Signal& s, const std::string& role) {
                        .key = role,
                        .value = fmt::format("{} s at sample {}", step, i),
                        .rule = fmt::format("must be uniformly sampled (mean interval {} s)", dt),
-                       .fix = "resample it first (processing: resample)"});
+                       .fix = "resample it onto a uniform grid first (the catalog's processing: "
+                              "sample_interval; biofid score --resample)"});
     }
   }
   return dt;

@@ -97,6 +97,48 @@ TEST_CASE("iso18571 against a specimen set is the standard against the set's mea
   CHECK(mid["R"].get<double>() != mean["R"].get<double>());
 }
 
+TEST_CASE("--resample rates a non-uniform or float-rounded reference as the uniform one") {
+  // the same piecewise-linear reference, sampled two other ways: with extra samples at the
+  // midpoints of some intervals (non-uniform; the midpoints lie on the line, so resampling
+  // onto the 0.1 ms grid gives the original samples back), and with times in single precision
+  // (float-rounded, as a logger writing float32 does: steps differ by up to 1e-4 of an interval)
+  const biofid::testing::TestDir dir("score_resample");
+  const std::string id = "08_noise_shift_scale";
+  const auto rows = Rows(kVectors + id + "_ref.csv");
+  std::ostringstream uneven, rounded;
+  uneven << "time,value\n";
+  rounded << "time,value\n";
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const double t = std::stod(rows[i].first), v = rows[i].second;
+    uneven << fmt::format("{:.17g},{:.17g}\n", t, v);
+    if (i % 7 == 3 && i + 1 < rows.size()) {
+      const double t1 = std::stod(rows[i + 1].first), v1 = rows[i + 1].second;
+      uneven << fmt::format("{:.17g},{:.17g}\n", 0.5 * (t + t1), 0.5 * (v + v1));
+    }
+    rounded << fmt::format("{:.9g},{:.17g}\n", static_cast<float>(t), v);
+  }
+  const std::string cand = kVectors + id + "_cand.csv";
+  const nlohmann::json uniform = ScoreJson(kVectors + id + "_ref.csv " + cand);
+  struct Variant {
+    std::string name, text;
+    double tolerance;  // the midpoints change nothing; float32 times move samples by ~1e-8 s
+  };
+  for (const auto& [name, text, tolerance] :
+       {Variant{"uneven.csv", uneven.str(), 1e-9}, Variant{"rounded.csv", rounded.str(), 1e-6}}) {
+    INFO(name);
+    const std::string ref = "'" + dir.Write(name, text).string() + "' ";
+    // without --resample: refused, naming the option that fixes it
+    const CommandRun refused = RunBiofid("score --method iso18571 " + ref + cand);
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.output, Contains("uniformly sampled") && Contains("--resample"));
+    const nlohmann::json resampled = ScoreJson(ref + cand + " --resample 0.1ms");
+    for (const char* k : {"Z", "EP", "EM", "ES", "R"}) {
+      INFO(k);
+      CHECK_THAT(resampled[k].get<double>(), WithinAbs(uniform[k].get<double>(), tolerance));
+    }
+  }
+}
+
 TEST_CASE("biofid score rates a catalog response as the catalog does, on the same path") {
   // the catalog's run of a test with a specimen set made a band, a time band and an x-y band
   const biofid::testing::TestDir dir("score_both_ways");
