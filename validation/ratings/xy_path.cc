@@ -66,6 +66,32 @@ std::pair<size_t, size_t> RatedPart(const Curve& response, const corridors::XyBa
   return {first, last};
 }
 
+std::string CutOffRatedPart(const std::vector<double>& x,
+                            const std::vector<double>& y,
+                            const corridors::XyBand& band) {
+  if (x.size() < 2 || y.size() < 2) return "";  // too short to rate: the rating says so
+  if (RatedPartOf(band) == corridors::XyPart::kLoading) {
+    const auto largest = std::max_element(x.begin(), x.end());  // the first of equal maxima
+    if (largest + 1 != x.end()) return "";
+    return fmt::format(
+        "the response ends still loading (its largest {}, {:.4g} {}, is its last sample): the "
+        "loading the corridor rates is cut off",
+        band.lower.x_dimension.Name(),
+        *largest,
+        band.lower.x_dimension.SiUnit());
+  }
+  const double y_end = std::min(band.lower.y.back(), band.upper.y.back());
+  if (y.back() < y_end) return "";
+  return fmt::format(
+      "the response ends at {:.4g} {}, not below the corridor's final {} of {:.4g} {}: the "
+      "unloading the corridor rates is cut off",
+      y.back(),
+      band.lower.y_dimension.SiUnit(),
+      band.lower.y_dimension.Name(),
+      y_end,
+      band.lower.y_dimension.SiUnit());
+}
+
 Curve ResampleByArcLength(const Curve& c, size_t first, size_t last, size_t n, const XyScale& s) {
   std::vector<double> arc(last - first + 1, 0.0);
   for (size_t i = first + 1; i <= last; ++i) {

@@ -47,6 +47,15 @@ corridors::XyPart RatedPartOf(const corridors::XyBand& band);
 // response never reaches the band.
 std::pair<size_t, size_t> RatedPart(const Curve& response, const corridors::XyBand& band);
 
+// Why a response ends before the part `band` rates is over, or "" when it does not: for a
+// loading corridor a response still loading at its end (its largest x is its last sample), for
+// one that covers unloading a response still at or above the band's final y at its end. A run
+// that stopped early is rated only on what it has and could pass; this names it. `x` and `y`
+// are the response's two channels' values, each in time order (they may be sampled apart).
+std::string CutOffRatedPart(const std::vector<double>& x,
+                            const std::vector<double>& y,
+                            const corridors::XyBand& band);
+
 // `n` points equally spaced in normalised arc length along the polyline points[first..last].
 // A polyline of zero length gives n copies of its first point.
 Curve ResampleByArcLength(const Curve& c, size_t first, size_t last, size_t n, const XyScale& s);

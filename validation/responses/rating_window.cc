@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "validation/ratings/xy_path.h"
 #include "validation/runner/runner.h"
 
 namespace biofid::validation {
@@ -89,6 +90,39 @@ std::string CheckCoverage(const Signal& s, const std::vector<RatingWindow>& wind
         ms(w.end));
   }
   return "";
+}
+
+std::vector<CutOffCrossPlot> CheckCrossPlots(const LoadedTestCase& test,
+                                             const std::vector<Signal>& channels) {
+  auto find = [&](const std::string& name) -> const Signal* {
+    for (const Signal& s : channels) {
+      if (s.name == name && s.size() >= 2) return &s;
+    }
+    return nullptr;
+  };
+  std::vector<CutOffCrossPlot> out;
+  for (const CorridorSpec& spec : test.spec.corridors) {
+    const bool rated = std::any_of(test.spec.ratings.begin(),
+                                   test.spec.ratings.end(),
+                                   [&](const RatingSpec& r) { return r.corridor == spec.id; });
+    const LoadedCorridor* loaded = test.FindCorridor(spec.id);
+    if (!rated || spec.x == "time" || loaded == nullptr || !loaded->corridor) continue;
+    // a prescribed x ends where the setup ends it (a deflection-controlled test at its peak)
+    if (test.experiment) {
+      const auto prescribed = test.experiment->prescribed_channels();
+      if (std::find(prescribed.begin(), prescribed.end(), spec.x) != prescribed.end()) continue;
+    }
+    const auto* band = std::get_if<corridors::XyBand>(&loaded->corridor->shape);
+    const Signal* x = find(spec.x);
+    const Signal* y = find(spec.y);
+    if (band == nullptr || x == nullptr || y == nullptr) continue;
+    const std::string why = CutOffRatedPart(x->value, y->value, *band);
+    if (why.empty()) continue;
+    const bool loading = RatedPartOf(*band) == corridors::XyPart::kLoading;
+    out.push_back({.channel = loading ? spec.x : spec.y,
+                   .why = fmt::format("x-y corridor '{}': {}", spec.id, why)});
+  }
+  return out;
 }
 
 }  // namespace biofid::validation

@@ -8,7 +8,8 @@
 //    the channel, the time span the rating samples: where the band's lower, upper (and mean)
 //    curves, or all the specimens, are defined (validation/ratings/band_reference.h), from the
 //    test's time zero at the earliest. Ratings of
-//    a peak (`peak`) and x-y corridors have none: a peak is a value, a cross-plot has no time.
+//    a peak (`peak`) and x-y corridors have none: a peak is a value, a cross-plot has no time;
+//    a cross-plot's response must instead run past the part its band rates (CheckCrossPlots).
 // A response covers a window when it starts no later than the window's start and ends no
 // earlier than its end, within one of its own sample intervals (the ratings' tolerance). The
 // built-in solver is not held to it (its responses warn in the rating instead): a file that
@@ -35,5 +36,16 @@ std::vector<RatingWindow> RatingWindows(const LoadedTestCase& test, const std::s
 
 // Empty when `s` covers every window; else why not, naming the window and both spans in ms.
 std::string CheckCoverage(const Signal& s, const std::vector<RatingWindow>& windows);
+
+// A cross-plot has no time window; what a response must cover there is the part the x-y band
+// rates (validation/ratings/xy_path.h, CutOffRatedPart): its loading, or its unloading. One
+// entry per rated x-y corridor whose part the response's channels (by name) cut off, naming
+// the channel whose end cuts it (x for a loading corridor, y for one that covers unloading).
+struct CutOffCrossPlot {
+  std::string channel;
+  std::string why;  // names the corridor
+};
+std::vector<CutOffCrossPlot> CheckCrossPlots(const LoadedTestCase& test,
+                                             const std::vector<Signal>& channels);
 
 }  // namespace biofid::validation

@@ -306,6 +306,20 @@ Responses BuildResponses(const ResponseSet& set,
       out.channels.push_back({.name = c.name, .dimension = *dimension, .time = {}, .value = {}});
     }
   }
+  if (errors.empty()) {
+    for (const CutOffCrossPlot& c : CheckCrossPlots(test, out.channels)) {
+      const auto found = recipes->channels.find(c.channel);
+      BIOFID_CHECK(found != recipes->channels.end())
+          << c.channel << ": CheckCrossPlots names only channels built from a recipe";
+      const ChannelRecipe& recipe = found->second;
+      const std::string message = c.why +
+                                  " (give the whole run: a run that stopped early "
+                                  "cannot be rated over the corridor's part)";
+      errors.push_back(fmt::format("{}: {}", recipe.where(), message));
+      if (problems)
+        problems->push_back({.channel = c.channel, .recipe = &recipe, .message = message});
+    }
+  }
   if (!errors.empty()) {
     out.status = Responses::Status::kErrored;
     out.reason = fmt::format("test {}: ", test.spec.id);

@@ -8,6 +8,7 @@
 #include "core/diagnostics.h"
 #include "validation/processing/rating_window.h"
 #include "validation/ratings/rate.h"
+#include "validation/ratings/xy_path.h"
 
 namespace biofid::validation {
 namespace {
@@ -174,6 +175,14 @@ RatingOutcome RateOne(const RatingSpec& spec,
     input.response = &y_cut;
   }
   RatingResult r = Rate(spec.method, input, spec.options, context.origin);
+  if (const auto* band = input.corridor && input.response_xy && !input.x_prescribed
+                             ? std::get_if<corridors::XyBand>(&input.corridor->shape)
+                             : nullptr) {
+    // a response set's run that stopped early is refused before (responses/rating_window.h);
+    // a prescribed x ends where the setup ends it (a deflection-controlled test at its peak)
+    const std::string why = CutOffRatedPart(xy.x, xy.y, *band);
+    if (!why.empty()) r.warnings.push_back(why);
+  }
   r.parameters += fmt::format("window={} .. {}\n", start.text, end.text);
   SealParameters(&r);
   // the span that was rated: the window's samples, or the x-y rating's points

@@ -363,5 +363,43 @@ TEST_CASE("an x-y end cap that curls back in x by digitising noise stays a loadi
         corridors::XyPart::kLoadingAndUnloading);
 }
 
+TEST_CASE("a response that ends before the rated part is over is named as cut off") {
+  // a loading band y ~ x^1.5 to 50 mm, and one that covers unloading (back to 20 % force)
+  Curve lo{.name = "lo", .x_dimension = Dimension::Length(), .y_dimension = Dimension::Force()};
+  Curve hi = lo;
+  for (int i = 0; i <= 50; ++i) {
+    const double x = 0.001 * i, y = 5000 * std::pow(i / 50.0, 1.5);
+    lo.x.push_back(x), lo.y.push_back(0.9 * y);
+    hi.x.push_back(x), hi.y.push_back(1.1 * y);
+  }
+  const corridors::XyBand loading{.lower = lo, .upper = hi};
+  corridors::XyBand unloading = loading;
+  for (int i = 49; i >= 30; --i) {
+    for (Curve* c : {&unloading.lower, &unloading.upper}) {
+      c->x.push_back(0.001 * i), c->y.push_back(c->y.back() - 200.0);
+    }
+  }
+  REQUIRE(RatedPartOf(unloading) == corridors::XyPart::kLoadingAndUnloading);
+  // a whole run: loading to 50 mm, then unloading to zero force
+  std::vector<double> x, y;
+  for (int i = 0; i <= 50; ++i) x.push_back(0.001 * i), y.push_back(5000 * std::pow(i / 50.0, 1.5));
+  for (int i = 49; i >= 0; --i) x.push_back(0.001 * i), y.push_back(100.0 * i);
+  CHECK(CutOffRatedPart(x, y, loading).empty());
+  CHECK(CutOffRatedPart(x, y, unloading).empty());
+  // stopped at 20 mm, still loading: both corridors' parts are cut off
+  const std::vector<double> x_cut(x.begin(), x.begin() + 21), y_cut(y.begin(), y.begin() + 21);
+  CHECK_THAT(CutOffRatedPart(x_cut, y_cut, loading),
+             Contains("still loading") && Contains("0.02 m"));
+  CHECK_THAT(CutOffRatedPart(x_cut, y_cut, unloading), Contains("unloading"));
+  // stopped while unloading, at 3000 N: the loading part is whole, the unloading is not
+  const std::vector<double> x_mid(x.begin(), x.begin() + 71), y_mid(y.begin(), y.begin() + 71);
+  CHECK(CutOffRatedPart(x_mid, y_mid, loading).empty());
+  CHECK_THAT(CutOffRatedPart(x_mid, y_mid, unloading), Contains("3000 N"));
+  // a deflection that holds its largest value to the end (a plateau) is not cut off
+  std::vector<double> held = x_cut;
+  held.push_back(held.back());
+  CHECK(CutOffRatedPart(held, y_cut, loading).empty());
+}
+
 }  // namespace
 }  // namespace biofid::validation

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -162,6 +163,48 @@ TEST_CASE("a covered test whose channel file is missing errors alone, naming tes
   CHECK(lint.exit_code == 2);
   CHECK_THAT(lint.output, Contains("lebarbe2012_hub_6.7ms"));
   CHECK_THAT(lint.output, Contains("lebarbe2012_hub_6_7ms.002"));
+}
+
+// An ISO-MME channel file cut to its first `samples` samples, as a run that stopped writes it.
+void CutChannelFile(const fs::path& file, size_t samples) {
+  std::ifstream in(file);
+  std::string text, line;
+  size_t values = 0;
+  bool header = true;
+  while (std::getline(in, line) && values < samples) {
+    if (line.rfind("Data source", 0) == 0) header = false;
+    if (line.rfind("Number of samples", 0) == 0) {
+      line = line.substr(0, line.find(':') + 1) + std::to_string(samples);
+    } else if (!header && line.rfind("Data source", 0) != 0) {
+      ++values;
+    }
+    text += line + "\n";
+  }
+  in.close();
+  std::ofstream(file) << text;
+}
+
+TEST_CASE("a cross-plot response whose run stopped while loading errors, naming the corridor") {
+  // the Lebarbé tests are rated on a force-deflection cross-plot: no time window to fall short
+  // of, so a run that stopped at 5 ms would be rated on its first millimetres and could pass
+  const TestDir dir("rate_cut_xy");
+  REQUIRE(RunBiofid("run --quiet --only 'lebarbe2012_hub*' --out " + Quoted(dir / "run") +
+                    " --export-responses " + Quoted(dir / "set"))
+              .exit_code == 0);
+  const fs::path channels = dir / "set" / "lebarbe2012_hub_6_7ms" / "Channel";
+  for (const char* file : {"lebarbe2012_hub_6_7ms.001", "lebarbe2012_hub_6_7ms.002"}) {
+    CutChannelFile(channels / file, 50);  // 5 ms of an 80 ms test
+  }
+  const CommandRun rate = RunBiofid("rate --quiet --responses " + Quoted(dir / "set") + " --out " +
+                                    Quoted(dir / "rate"));
+  INFO(rate.output);
+  CHECK(rate.exit_code == 1);
+  const auto rated = reports::ReadResults(dir / "rate" / "results.json");
+  const auto by_id = ById(rated);
+  const CaseResult& cut = *by_id.at("lebarbe2012_hub_6.7ms");
+  CHECK(cut.status == CaseStatus::kErrored);
+  CHECK_THAT(cut.error, Contains("force_deflection") && Contains("cut off"));
+  CHECK(by_id.at("lebarbe2012_hub_4.3ms")->status != CaseStatus::kErrored);
 }
 
 TEST_CASE("a response set naming a test the catalog lacks is refused with a did-you-mean") {
