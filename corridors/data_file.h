@@ -163,7 +163,7 @@ class DataFile {
   Curve ReadCurveAsStored(const std::string& name) const;
 
  private:
-  friend DataFile LoadDataFileAt(const std::filesystem::path& file, int depth);
+  friend class DataFileLoader;  // data_file_loader.cc
   struct Column {
     std::string name;
     std::vector<double> x, y;        // raw numbers as stored
