@@ -175,64 +175,70 @@ std::string EscapeXml(const std::string& text) {
   return out;
 }
 
-std::string RenderSvg(const Plot& plot, int width, int height) {
+namespace {
+
+// The plot area inside the margins (the legend to the right) and the data ranges it shows.
+struct Frame {
   Range xr, yr;
+  double width = 0, height = 0;
+  double left = 64, right = 140, top = 28, bottom = 44;
+  double pw() const { return width - left - right; }
+  double ph() const { return height - top - bottom; }
+  double X(double x) const { return left + (x - xr.lo) / (xr.hi - xr.lo) * pw(); }
+  double Y(double y) const { return top + ph() - (y - yr.lo) / (yr.hi - yr.lo) * ph(); }
+};
+
+// The ranges of everything drawn (or the plot's fixed ones), widened to whole ticks.
+Frame FrameOf(const Plot& plot, int width, int height) {
+  Frame f{.width = static_cast<double>(width), .height = static_cast<double>(height)};
   for (const auto& p : plot.polygons) {
     for (const auto& [x, y] : p.points) {
-      xr.Add(x);
-      yr.Add(y);
+      f.xr.Add(x);
+      f.yr.Add(y);
     }
   }
   for (const auto& b : plot.error_bars) {
     for (size_t i = 0; i < b.x.size(); ++i) {
-      xr.Add(b.x[i]);
-      yr.Add(b.low[i]);
-      yr.Add(b.high[i]);
+      f.xr.Add(b.x[i]);
+      f.yr.Add(b.low[i]);
+      f.yr.Add(b.high[i]);
     }
   }
   for (const auto& s : plot.series) {
     for (size_t i = 0; i < s.x.size(); ++i) {
-      xr.Add(s.x[i]);
-      yr.Add(s.y[i]);
+      f.xr.Add(s.x[i]);
+      f.yr.Add(s.y[i]);
     }
   }
-  if (plot.x_range) xr = {plot.x_range->first, plot.x_range->second};
-  if (plot.y_range) yr = {plot.y_range->first, plot.y_range->second};
-  Widen(&xr);
-  Widen(&yr);
-  const double left = 64, right = 140, top = 28, bottom = 44;
-  const double pw = width - left - right, ph = height - top - bottom;
-  auto X = [&](double x) { return left + (x - xr.lo) / (xr.hi - xr.lo) * pw; };
-  auto Y = [&](double y) { return top + ph - (y - yr.lo) / (yr.hi - yr.lo) * ph; };
+  if (plot.x_range) f.xr = {plot.x_range->first, plot.x_range->second};
+  if (plot.y_range) f.yr = {plot.y_range->first, plot.y_range->second};
+  Widen(&f.xr);
+  Widen(&f.yr);
+  return f;
+}
 
-  std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" data-kind=\"{}\" width=\"{}\" "
-      "height=\"{}\" "
-      "viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"{}\">\n",
-      EscapeXml(plot.kind),
-      width,
-      height,
-      width,
-      height,
-      EscapeXml(plot.title));
+// The title, the grid with its tick labels, the frame and the axis labels.
+std::string AxesSvg(const Plot& plot, const Frame& f) {
   // a title longer than the plot is cut; the whole title is the SVG's <title> (hover) and label
-  svg += fmt::format(
+  std::string svg = fmt::format(
       "<title>{}</title><text x=\"{}\" y=\"16\" font-size=\"13\" font-weight=\"bold\">{}</text>\n",
       EscapeXml(plot.title),
-      left,
-      EscapeXml(CutText(plot.title, static_cast<size_t>((width - left) / 8.2))));
+      f.left,
+      EscapeXml(CutText(plot.title, static_cast<size_t>((f.width - f.left) / 8.2))));
   // grid and ticks, attributes shared through groups
-  const double xs = NiceStep(xr.hi - xr.lo, 5), ys = NiceStep(yr.hi - yr.lo, 5);
+  const double xs = NiceStep(f.xr.hi - f.xr.lo, 5), ys = NiceStep(f.yr.hi - f.yr.lo, 5);
   std::string grid, xticks, yticks;
-  for (const double v : TickValues(xr.lo, xr.hi, xs)) {
-    grid += fmt::format("<path d=\"M{:.1f} {:.1f}V{:.1f}\"/>", X(v), top, top + ph);
-    xticks += fmt::format(
-        "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", X(v), top + ph + 14, FormatTick(v, xs));
+  for (const double v : TickValues(f.xr.lo, f.xr.hi, xs)) {
+    grid += fmt::format("<path d=\"M{:.1f} {:.1f}V{:.1f}\"/>", f.X(v), f.top, f.top + f.ph());
+    xticks += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>",
+                          f.X(v),
+                          f.top + f.ph() + 14,
+                          FormatTick(v, xs));
   }
-  for (const double v : TickValues(yr.lo, yr.hi, ys)) {
-    grid += fmt::format("<path d=\"M{:.1f} {:.1f}H{:.1f}\"/>", left, Y(v), left + pw);
+  for (const double v : TickValues(f.yr.lo, f.yr.hi, ys)) {
+    grid += fmt::format("<path d=\"M{:.1f} {:.1f}H{:.1f}\"/>", f.left, f.Y(v), f.left + f.pw());
     yticks += fmt::format(
-        "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", left - 4, Y(v) + 4, FormatTick(v, ys));
+        "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", f.left - 4, f.Y(v) + 4, FormatTick(v, ys));
   }
   svg += fmt::format(
       "<g stroke=\"#e5e5e5\">{}</g>\n<g font-size=\"11\" text-anchor=\"middle\">{}</g>\n"
@@ -242,36 +248,76 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
       yticks);
   svg += fmt::format(
       "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n",
-      left,
-      top,
-      pw,
-      ph);
+      f.left,
+      f.top,
+      f.pw(),
+      f.ph());
   svg +=
       fmt::format("<text x=\"{:.1f}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\n",
-                  left + pw / 2,
-                  height - 8,
+                  f.left + f.pw() / 2,
+                  f.height - 8,
                   EscapeXml(plot.x_label));
   svg += fmt::format(
       "<text x=\"14\" y=\"{:.1f}\" font-size=\"12\" text-anchor=\"middle\" "
       "transform=\"rotate(-90 14 {:.1f})\">{}</text>\n",
-      top + ph / 2,
-      top + ph / 2,
+      f.top + f.ph() / 2,
+      f.top + f.ph() / 2,
       EscapeXml(plot.y_label));
-  // content, clipped to the plot area
+  return svg;
+}
+
+std::string SeriesSvg(const PlotSeries& s, const Frame& f) {
+  std::string svg;
+  if (s.line) {
+    PathData d;
+    for (size_t i : DisplayIndices(s.y, s.max_points)) {
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) d.Add(f.X(s.x[i]), f.Y(s.y[i]));
+    }
+    svg += fmt::format(
+        "<path class=\"line\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" "
+        "stroke-opacity=\"{}\"{}/>\n",
+        d.text(),
+        s.color,
+        s.width,
+        s.opacity,
+        DashOf(s));
+  }
+  if (s.markers) {
+    svg += fmt::format("<g fill=\"{}\">", s.color);
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      if (i < s.point_titles.size()) {
+        svg +=
+            fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"><title>{}</title></circle>",
+                        f.X(s.x[i]),
+                        f.Y(s.y[i]),
+                        EscapeXml(s.point_titles[i]));
+      } else {
+        svg += fmt::format(
+            "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"/>", f.X(s.x[i]), f.Y(s.y[i]));
+      }
+    }
+    svg += "</g>\n";
+  }
+  return svg;
+}
+
+// Polygons, error bars and series, clipped to the plot area.
+std::string ContentSvg(const Plot& plot, const Frame& f) {
   const std::string clip = "clip-" + plot.id;
-  svg += fmt::format(
+  std::string svg = fmt::format(
       "<clipPath id=\"{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3}\" height=\"{4}\"/></clipPath>\n"
       "<g clip-path=\"url(#{0})\">\n",
       EscapeXml(clip),
-      left,
-      top,
-      pw,
-      ph);
+      f.left,
+      f.top,
+      f.pw(),
+      f.ph());
   for (const auto& p : plot.polygons) {
     PathData d;
     for (size_t i : PolygonIndices(p.points.size(), kDisplayPoints)) {
       const auto& [x, y] = p.points[i];
-      if (std::isfinite(x) && std::isfinite(y)) d.Add(X(x), Y(y));
+      if (std::isfinite(x) && std::isfinite(y)) d.Add(f.X(x), f.Y(y));
     }
     svg += fmt::format(
         "<path class=\"area\" d=\"{}z\" fill=\"{}\" fill-opacity=\"{}\" stroke=\"{}\" "
@@ -283,54 +329,26 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
   }
   for (const auto& b : plot.error_bars) {
     for (size_t i = 0; i < b.x.size(); ++i) {
-      const double x = X(b.x[i]);
+      const double x = f.X(b.x[i]);
       svg += fmt::format(
           "<path d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}h8M{3:.1f},{2:.1f}h8\" stroke=\"{4}\" "
           "stroke-width=\"1.5\" fill=\"none\"/>\n",
           x,
-          Y(b.low[i]),
-          Y(b.high[i]),
+          f.Y(b.low[i]),
+          f.Y(b.high[i]),
           x - 4,
           b.color);
     }
   }
-  for (const auto& s : plot.series) {
-    if (s.line) {
-      PathData d;
-      for (size_t i : DisplayIndices(s.y, s.max_points)) {
-        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) d.Add(X(s.x[i]), Y(s.y[i]));
-      }
-      svg += fmt::format(
-          "<path class=\"line\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" "
-          "stroke-opacity=\"{}\"{}/>\n",
-          d.text(),
-          s.color,
-          s.width,
-          s.opacity,
-          DashOf(s));
-    }
-    if (s.markers) {
-      svg += fmt::format("<g fill=\"{}\">", s.color);
-      for (size_t i = 0; i < s.x.size(); ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-        if (i < s.point_titles.size()) {
-          svg += fmt::format(
-              "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"><title>{}</title></circle>",
-              X(s.x[i]),
-              Y(s.y[i]),
-              EscapeXml(s.point_titles[i]));
-        } else {
-          svg +=
-              fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"/>", X(s.x[i]), Y(s.y[i]));
-        }
-      }
-      svg += "</g>\n";
-    }
-  }
-  svg += "</g>\n";
-  // legend
-  double ly = top + 10;
-  const double lx = left + pw + 10;
+  for (const auto& s : plot.series) svg += SeriesSvg(s, f);
+  return svg + "</g>\n";
+}
+
+// One legend entry per labelled polygon, error bar set and series, right of the plot area.
+std::string LegendSvg(const Plot& plot, const Frame& f) {
+  std::string svg;
+  double ly = f.top + 10;
+  const double lx = f.left + f.pw() + 10;
   for (const auto& p : plot.polygons) {
     if (p.label.empty()) continue;
     svg += fmt::format(
@@ -385,8 +403,27 @@ std::string RenderSvg(const Plot& plot, int width, int height) {
                        EscapeXml(s.label));
     ly += 16;
   }
-  svg += "</svg>\n";
   return svg;
+}
+
+}  // namespace
+
+std::string RenderSvg(const Plot& plot, int width, int height) {
+  const Frame frame = FrameOf(plot, width, height);
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" data-kind=\"{}\" width=\"{}\" "
+      "height=\"{}\" "
+      "viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"{}\">\n",
+      EscapeXml(plot.kind),
+      width,
+      height,
+      width,
+      height,
+      EscapeXml(plot.title));
+  svg += AxesSvg(plot, frame);
+  svg += ContentSvg(plot, frame);
+  svg += LegendSvg(plot, frame);
+  return svg + "</svg>\n";
 }
 
 }  // namespace biofid::reports
