@@ -114,20 +114,11 @@ corridors::ConstructionOptions Construction(const ScoreArgs& a) {
   return c;
 }
 
-int Score(const ScoreArgs& a) {
-  const validation::OptionMap options = KeyValues(a.options, "--option");
-  ScoreReference ref = ReadScoreReference(a.reference, a.input);
-  ScoreCandidate cand = ReadScoreCandidate(a.candidate, a.input);
-  if (!cand.has_time && (!a.window.empty() || !a.time_origin.empty() || !a.resample.empty())) {
-    ThrowInputError({.file = a.candidate,
-                     .key = !a.window.empty()        ? "--window"
-                            : !a.time_origin.empty() ? "--time-origin"
-                                                     : "--resample",
-                     .rule = "the x-y candidate has no time column",
-                     .fix = "give (time, x, y) columns"});
-  }
-
-  // the processing chain of the catalog: resampling onto the rating grid
+// The candidate's channels ("y", and "x" for x-y) processed as the catalog's
+// `processing.sample_interval` does (--resample), with a reference signal likewise.
+std::vector<validation::ChannelResult> ProcessedChannels(const ScoreArgs& a,
+                                                         const ScoreCandidate& cand,
+                                                         ScoreReference* ref) {
   validation::Processing processing;
   if (!a.resample.empty()) processing.sample_interval = TimeOption(a.resample, "--resample");
   std::vector<validation::ChannelResult> channels;
@@ -143,52 +134,61 @@ int Score(const ScoreArgs& a) {
   };
   channels.push_back(channel("y", cand.y));
   if (cand.x) channels.push_back(channel("x", *cand.x));
-  if (ref.signal && processing.sample_interval) {
-    *ref.signal = validation::ProcessChannel(*ref.signal, processing, nullptr);
+  if (ref->signal && processing.sample_interval) {
+    *ref->signal = validation::ProcessChannel(*ref->signal, processing, nullptr);
   }
+  return channels;
+}
 
-  // the time origin: the candidate's, and every reference curve's own
-  if (!a.time_origin.empty()) {
-    const Quantity q = ParseQuantity(a.time_origin, channels.front().dimension);
-    if (!q.ok() || !(q.si > 0)) {
-      ThrowInputError({.key = "--time-origin",
-                       .value = a.time_origin,
-                       .rule = q.ok() ? "must be > 0" : q.error,
-                       .fix = "the candidate's magnitude at the onset, e.g. '0.5 kN'"});
-    }
-    const validation::TimeOriginRule rule{
-        .channel = "y", .threshold = q.si, .text = validation::DescribeOrigin("y", a.time_origin)};
-    std::vector<Signal*> signals;
-    for (auto& c : channels) signals.push_back(&c.response);
-    try {
-      validation::ShiftToTimeOrigin(rule.threshold, rule.text, 0, signals, nullptr);
-    } catch (const validation::RatingError& e) {
-      ThrowInputError({.file = a.candidate, .key = "--time-origin", .rule = e.what()});
-    }
-    if (ref.corridor) {
-      Diagnostics diag;
-      validation::ShiftCorridorsToOrigin(rule, {{.y = "y", .corridor = &*ref.corridor}}, &diag);
-      diag.ThrowIfAny();
-    } else if (ref.signal) {
-      const auto t0 = validation::OnsetTime(ref.signal->time, ref.signal->value, rule.threshold);
-      if (!t0) {
-        ThrowInputError({.file = a.reference,
-                         .key = "--time-origin",
-                         .value = a.time_origin,
-                         .rule = "the reference never reaches the threshold"});
-      }
-      validation::ShiftTime(-*t0, &ref.signal->time);
-    }
+// --time-origin: the candidate's, and every reference curve's own, as the catalog's
+// `processing.time_origin` does.
+void ShiftToOrigin(const ScoreArgs& a,
+                   std::vector<validation::ChannelResult>* channels,
+                   ScoreReference* ref) {
+  const Quantity q = ParseQuantity(a.time_origin, channels->front().dimension);
+  if (!q.ok() || !(q.si > 0)) {
+    ThrowInputError({.key = "--time-origin",
+                     .value = a.time_origin,
+                     .rule = q.ok() ? "must be > 0" : q.error,
+                     .fix = "the candidate's magnitude at the onset, e.g. '0.5 kN'"});
   }
+  const validation::TimeOriginRule rule{
+      .channel = "y", .threshold = q.si, .text = validation::DescribeOrigin("y", a.time_origin)};
+  std::vector<Signal*> signals;
+  for (auto& c : *channels) signals.push_back(&c.response);
+  try {
+    validation::ShiftToTimeOrigin(rule.threshold, rule.text, 0, signals, nullptr);
+  } catch (const validation::RatingError& e) {
+    ThrowInputError({.file = a.candidate, .key = "--time-origin", .rule = e.what()});
+  }
+  if (ref->corridor) {
+    Diagnostics diag;
+    validation::ShiftCorridorsToOrigin(rule, {{.y = "y", .corridor = &*ref->corridor}}, &diag);
+    diag.ThrowIfAny();
+  } else if (ref->signal) {
+    const auto t0 = validation::OnsetTime(ref->signal->time, ref->signal->value, rule.threshold);
+    if (!t0) {
+      ThrowInputError({.file = a.reference,
+                       .key = "--time-origin",
+                       .value = a.time_origin,
+                       .rule = "the reference never reaches the threshold"});
+    }
+    validation::ShiftTime(-*t0, &ref->signal->time);
+  }
+}
+
+// --construct and --xy-part on the reference corridor, as the catalog's `construct:` and
+// `xy_part:` do.
+void PrepareCorridor(const ScoreArgs& a, ScoreReference* ref) {
   if (!a.construct.empty()) {
-    if (!ref.corridor || ref.corridor->kind != "specimens") {
+    if (!ref->corridor || ref->corridor->kind != "specimens") {
       ThrowInputError(
           {.file = a.reference,
            .key = "--construct",
            .value = a.construct,
            .rule = "builds a band from specimens; the reference is not a specimen set"});
     }
-    validation::ConstructBand(Construction(a), &*ref.corridor);
+    validation::ConstructBand(Construction(a), &*ref->corridor);
   }
   if (!a.xy_part.empty()) {
     if (a.xy_part != "loading" && a.xy_part != "loading_and_unloading") {
@@ -196,8 +196,77 @@ int Score(const ScoreArgs& a) {
                        .value = a.xy_part,
                        .rule = "must be loading or loading_and_unloading"});
     }
-    if (ref.corridor) validation::SetXyPart(a.xy_part, &*ref.corridor);
+    if (ref->corridor) validation::SetXyPart(a.xy_part, &*ref->corridor);
   }
+}
+
+// The result as one JSON object (--json): the sub-scores as keys too, counts as integers.
+void PrintJson(const ScoreArgs& a,
+               const ScoreReference& ref,
+               const validation::RatingOutcome& o,
+               const std::vector<std::string>& warnings) {
+  const validation::RatingResult& r = *o.result;
+  nlohmann::json j;
+  j["method"] = r.method;
+  j["score"] = r.score;
+  j["grade"] = validation::GradeOf(r.score);
+  nlohmann::json sub = nlohmann::json::object();
+  for (const auto& s : r.subscores) {
+    const nlohmann::json v = validation::IsCountSubScore(s.name)
+                                 ? nlohmann::json(static_cast<long long>(std::llround(s.value)))
+                                 : nlohmann::json(s.value);
+    j[s.name] = v;
+    sub[s.name] = v;
+  }
+  j["subscores"] = sub;
+  j["summary"] = r.summary;
+  j["warnings"] = warnings;
+  j["parameters"] = r.parameters;
+  j["parameters_hash"] = r.parameters_hash;
+  j["reference"] = a.reference;
+  j["reference_read_as"] = ref.description;
+  j["candidate"] = a.candidate;
+  if (o.rated) {
+    j["window"] = {{"start_s", o.rated->start}, {"end_s", o.rated->end}, {"rule", o.rated->rule}};
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
+void PrintText(const validation::RatingOutcome& o, const std::vector<std::string>& warnings) {
+  const validation::RatingResult& r = *o.result;
+  fmt::print("{}\n", r.summary);
+  fmt::print("score {:.6f} ({})\n", r.score, validation::GradeOf(r.score));
+  for (const auto& s : r.subscores) {
+    if (validation::IsCountSubScore(s.name)) {
+      fmt::print("  {:<16} {}\n", s.name, std::llround(s.value));
+    } else {
+      fmt::print("  {:<16} {:.6g}\n", s.name, s.value);
+    }
+  }
+  if (o.rated) {
+    fmt::print(
+        "rated {:.6g} s to {:.6g} s (window {})\n", o.rated->start, o.rated->end, o.rated->rule);
+  }
+  for (const auto& w : warnings) fmt::print("warning: {}\n", w);
+  fmt::print("parameters hash {}\n", r.parameters_hash);
+}
+
+int Score(const ScoreArgs& a) {
+  const validation::OptionMap options = KeyValues(a.options, "--option");
+  ScoreReference ref = ReadScoreReference(a.reference, a.input);
+  ScoreCandidate cand = ReadScoreCandidate(a.candidate, a.input);
+  if (!cand.has_time && (!a.window.empty() || !a.time_origin.empty() || !a.resample.empty())) {
+    ThrowInputError({.file = a.candidate,
+                     .key = !a.window.empty()        ? "--window"
+                            : !a.time_origin.empty() ? "--time-origin"
+                                                     : "--resample",
+                     .rule = "the x-y candidate has no time column",
+                     .fix = "give (time, x, y) columns"});
+  }
+
+  std::vector<validation::ChannelResult> channels = ProcessedChannels(a, cand, &ref);
+  if (!a.time_origin.empty()) ShiftToOrigin(a, &channels, &ref);
+  PrepareCorridor(a, &ref);
 
   // rated through the runner's one path
   validation::CorridorResult corridor;
@@ -232,46 +301,9 @@ int Score(const ScoreArgs& a) {
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
 
   if (a.json) {
-    nlohmann::json j;
-    j["method"] = r.method;
-    j["score"] = r.score;
-    j["grade"] = validation::GradeOf(r.score);
-    nlohmann::json sub = nlohmann::json::object();
-    for (const auto& s : r.subscores) {
-      const nlohmann::json v = validation::IsCountSubScore(s.name)
-                                   ? nlohmann::json(static_cast<long long>(std::llround(s.value)))
-                                   : nlohmann::json(s.value);
-      j[s.name] = v;
-      sub[s.name] = v;
-    }
-    j["subscores"] = sub;
-    j["summary"] = r.summary;
-    j["warnings"] = warnings;
-    j["parameters"] = r.parameters;
-    j["parameters_hash"] = r.parameters_hash;
-    j["reference"] = a.reference;
-    j["reference_read_as"] = ref.description;
-    j["candidate"] = a.candidate;
-    if (o.rated) {
-      j["window"] = {{"start_s", o.rated->start}, {"end_s", o.rated->end}, {"rule", o.rated->rule}};
-    }
-    std::cout << j.dump(2) << "\n";
+    PrintJson(a, ref, o, warnings);
   } else {
-    fmt::print("{}\n", r.summary);
-    fmt::print("score {:.6f} ({})\n", r.score, validation::GradeOf(r.score));
-    for (const auto& s : r.subscores) {
-      if (validation::IsCountSubScore(s.name)) {
-        fmt::print("  {:<16} {}\n", s.name, std::llround(s.value));
-      } else {
-        fmt::print("  {:<16} {:.6g}\n", s.name, s.value);
-      }
-    }
-    if (o.rated) {
-      fmt::print(
-          "rated {:.6g} s to {:.6g} s (window {})\n", o.rated->start, o.rated->end, o.rated->rule);
-    }
-    for (const auto& w : warnings) fmt::print("warning: {}\n", w);
-    fmt::print("parameters hash {}\n", r.parameters_hash);
+    PrintText(o, warnings);
   }
   return kExitOk;
 }
