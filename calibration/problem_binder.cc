@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -302,61 +303,11 @@ class Binder {
     std::set<std::string> seen;
     for (size_t i = 0; i < raw_.tests.size(); ++i) {
       const TestUseFile& u = raw_.tests[i];
-      const std::vector<std::string> where = {"tests", Index(i)};
       const std::string key = fmt::format("tests[{}]", i);
-      const LoadedTestCase* t = FindTest(catalog_, u.test);
-      if (!t) {
-        const std::string guess = DidYouMean(u.test, TestIds(catalog_));
-        diag_->Add(
-            at_.At({"tests", Index(i), "test"},
-                   key + ".test",
-                   u.test,
-                   "no such test in the catalog",
-                   guess.empty() ? "see `biofid list`" : fmt::format("did you mean '{}'?", guess)));
-        continue;
-      }
-      if (!seen.insert(u.test).second) {
-        diag_->Add(at_.At({"tests", Index(i), "test"}, key + ".test", u.test, "is given twice"));
-        continue;
-      }
-      if (t->spec.model.body_model != raw_.body_model) {
-        diag_->Add(at_.At({"tests", Index(i), "test"},
-                          key + ".test",
-                          u.test,
-                          fmt::format("runs on body model '{}', the problem moves '{}'",
-                                      t->spec.model.body_model,
-                                      raw_.body_model)));
-        continue;
-      }
-      if (t->spec.processing.cfc) {
-        diag_->Add(
-            at_.At({"tests", Index(i), "test"},
-                   key + ".test",
-                   u.test,
-                   fmt::format("asks for CFC {} filtering, which the differentiable processing "
-                               "(calibration/differentiable_processing.h) does not apply",
-                               *t->spec.processing.cfc),
-                   "see docs/calibration.md, 'Processing'"));
-        continue;
-      }
+      const LoadedTestCase* t = CheckedTest(u, i, &seen);
+      if (!t) continue;
+      CheckChannels(u, *t, i);
       TestUse use{.test = t, .weight = u.weight, .corridors = {}};
-      if (u.channels) {
-        for (size_t k = 0; k < u.channels->size(); ++k) {
-          if (!t->FindChannel((*u.channels)[k])) {
-            std::vector<std::string> names;
-            for (const auto& c : t->spec.channels) names.push_back(c.name);
-            diag_->Add(at_.At({"tests", Index(i), "channels", Index(k)},
-                              fmt::format("{}.channels[{}]", key, k),
-                              (*u.channels)[k],
-                              fmt::format("test '{}' has no such channel", u.test),
-                              fmt::format("channels: {}", fmt::join(names, ", "))));
-          }
-        }
-      }
-      auto channel_selected = [&](const validation::CorridorSpec& c) {
-        if (!u.channels) return true;
-        return std::find(u.channels->begin(), u.channels->end(), c.y) != u.channels->end();
-      };
       std::vector<std::pair<CorridorUseFile, std::vector<std::string>>> wanted;
       if (u.corridors) {
         for (size_t k = 0; k < u.corridors->size(); ++k) {
@@ -364,86 +315,16 @@ class Binder {
         }
       } else {
         for (const auto& id : RatedCorridors(t->spec))
-          wanted.push_back({{.id = id, .weight = 1.0}, where});
+          wanted.push_back({{.id = id, .weight = 1.0}, {"tests", Index(i)}});
       }
       const size_t errors_before = diag_->size();
       for (const auto& [c, cwhere] : wanted) {
-        const std::string ckey = key + ".corridors." + c.id;
-        const auto spec =
-            std::find_if(t->spec.corridors.begin(),
-                         t->spec.corridors.end(),
-                         [&](const validation::CorridorSpec& s) { return s.id == c.id; });
-        if (spec == t->spec.corridors.end()) {
-          std::vector<std::string> ids;
-          for (const auto& s : t->spec.corridors) ids.push_back(s.id);
-          const std::string guess = DidYouMean(c.id, ids);
-          diag_->Add(at_.At(cwhere,
-                            ckey,
-                            c.id,
-                            fmt::format("test '{}' has no such corridor", u.test),
-                            guess.empty() ? fmt::format("corridors: {}", fmt::join(ids, ", "))
-                                          : fmt::format("did you mean '{}'?", guess)));
-          continue;
-        }
-        if (!channel_selected(*spec)) continue;
-        const validation::LoadedCorridor* loaded = t->FindCorridor(c.id);
-        if (!loaded || !loaded->corridor) {
-          diag_->Add(at_.At(cwhere,
-                            ckey,
-                            c.id,
-                            "has no data to calibrate against",
-                            loaded ? loaded->unavailable : ""));
-          continue;
-        }
-        TermOptions terms = p->terms;
-        if (c.residuals) {
-          if (p->objective == ObjectiveKind::kScore) {
-            std::vector<std::string> rwhere = cwhere;
-            rwhere.back() = "residuals";
-            diag_->Add(at_.At(rwhere,
-                              ckey + ".residuals",
-                              *c.residuals,
-                              "is for least-squares objectives, the objective is a score",
-                              "remove residuals:, or use objective.kind: corridor_least_squares"));
-            continue;
-          }
-          terms.kind = *c.residuals == "peak" ? TermKind::kPeak : TermKind::kCorridor;
-        }
-        if (t->time_origin && p->objective != ObjectiveKind::kScore &&
-            terms.kind != TermKind::kPeak) {
-          // the runner moves t = 0 to the onset (processing.time_origin); the differentiable
-          // processing does not, so only a peak, which does not depend on t = 0, can enter
-          diag_->Add(at_.At(cwhere,
-                            ckey,
-                            c.id,
-                            fmt::format("test '{}' declares processing.time_origin, which the "
-                                        "differentiable processing does not apply",
-                                        u.test),
-                            "use residuals: peak for this corridor"));
-          continue;
-        }
-        if (p->objective != ObjectiveKind::kScore) {
-          try {
-            CorridorTerm probe(*loaded->corridor, spec->x, spec->y, terms);
-          } catch (const std::invalid_argument& e) {
-            diag_->Add(at_.At(
-                cwhere,
-                ckey,
-                c.id,
-                fmt::format("cannot enter the {} objective: {}", raw_.objective.kind, e.what())));
-            continue;
-          }
-        }
-        use.corridors.push_back({.id = c.id,
-                                 .corridor = &*loaded->corridor,
-                                 .x = spec->x,
-                                 .y = spec->y,
-                                 .weight = c.weight,
-                                 .kind = terms.kind});
+        if (auto bound = BindCorridor(c, cwhere, key + ".corridors." + c.id, u, *t, *p))
+          use.corridors.push_back(std::move(*bound));
       }
       if (diag_->size() > errors_before) continue;  // reported above
       if (use.corridors.empty() && p->objective != ObjectiveKind::kScore) {
-        diag_->Add(at_.At(where,
+        diag_->Add(at_.At({"tests", Index(i)},
                           key,
                           u.test,
                           "no corridor of this test enters the objective",
@@ -452,6 +333,146 @@ class Binder {
       }
       p->tests.push_back(std::move(use));
     }
+  }
+
+  // The catalog test tests[i] names, when it exists, is named once, runs on the problem's body
+  // model and asks for no processing the objective cannot apply; else a diagnostic and none.
+  const LoadedTestCase* CheckedTest(const TestUseFile& u, size_t i, std::set<std::string>* seen) {
+    const std::string key = fmt::format("tests[{}]", i);
+    const std::vector<std::string> at_test = {"tests", Index(i), "test"};
+    const LoadedTestCase* t = FindTest(catalog_, u.test);
+    if (!t) {
+      const std::string guess = DidYouMean(u.test, TestIds(catalog_));
+      diag_->Add(
+          at_.At(at_test,
+                 key + ".test",
+                 u.test,
+                 "no such test in the catalog",
+                 guess.empty() ? "see `biofid list`" : fmt::format("did you mean '{}'?", guess)));
+      return nullptr;
+    }
+    if (!seen->insert(u.test).second) {
+      diag_->Add(at_.At(at_test, key + ".test", u.test, "is given twice"));
+      return nullptr;
+    }
+    if (t->spec.model.body_model != raw_.body_model) {
+      diag_->Add(at_.At(at_test,
+                        key + ".test",
+                        u.test,
+                        fmt::format("runs on body model '{}', the problem moves '{}'",
+                                    t->spec.model.body_model,
+                                    raw_.body_model)));
+      return nullptr;
+    }
+    if (t->spec.processing.cfc) {
+      diag_->Add(
+          at_.At(at_test,
+                 key + ".test",
+                 u.test,
+                 fmt::format("asks for CFC {} filtering, which the differentiable processing "
+                             "(calibration/differentiable_processing.h) does not apply",
+                             *t->spec.processing.cfc),
+                 "see docs/calibration.md, 'Processing'"));
+      return nullptr;
+    }
+    return t;
+  }
+
+  // Every channel tests[i] selects is one of the test's.
+  void CheckChannels(const TestUseFile& u, const LoadedTestCase& t, size_t i) {
+    if (!u.channels) return;
+    for (size_t k = 0; k < u.channels->size(); ++k) {
+      if (t.FindChannel((*u.channels)[k])) continue;
+      std::vector<std::string> names;
+      for (const auto& c : t.spec.channels) names.push_back(c.name);
+      diag_->Add(at_.At({"tests", Index(i), "channels", Index(k)},
+                        fmt::format("tests[{}].channels[{}]", i, k),
+                        (*u.channels)[k],
+                        fmt::format("test '{}' has no such channel", u.test),
+                        fmt::format("channels: {}", fmt::join(names, ", "))));
+    }
+  }
+
+  // One corridor of a test as a term of the objective; none when it is not among the selected
+  // channels or cannot enter (then with a diagnostic at `cwhere`).
+  std::optional<CorridorUse> BindCorridor(const CorridorUseFile& c,
+                                          const std::vector<std::string>& cwhere,
+                                          const std::string& ckey,
+                                          const TestUseFile& u,
+                                          const LoadedTestCase& t,
+                                          const Problem& p) {
+    const auto spec = std::find_if(t.spec.corridors.begin(),
+                                   t.spec.corridors.end(),
+                                   [&](const validation::CorridorSpec& s) { return s.id == c.id; });
+    if (spec == t.spec.corridors.end()) {
+      std::vector<std::string> ids;
+      for (const auto& s : t.spec.corridors) ids.push_back(s.id);
+      const std::string guess = DidYouMean(c.id, ids);
+      diag_->Add(at_.At(cwhere,
+                        ckey,
+                        c.id,
+                        fmt::format("test '{}' has no such corridor", u.test),
+                        guess.empty() ? fmt::format("corridors: {}", fmt::join(ids, ", "))
+                                      : fmt::format("did you mean '{}'?", guess)));
+      return std::nullopt;
+    }
+    if (u.channels &&
+        std::find(u.channels->begin(), u.channels->end(), spec->y) == u.channels->end()) {
+      return std::nullopt;  // a channel the problem did not select
+    }
+    const validation::LoadedCorridor* loaded = t.FindCorridor(c.id);
+    if (!loaded || !loaded->corridor) {
+      diag_->Add(at_.At(cwhere,
+                        ckey,
+                        c.id,
+                        "has no data to calibrate against",
+                        loaded ? loaded->unavailable : ""));
+      return std::nullopt;
+    }
+    TermOptions terms = p.terms;
+    if (c.residuals) {
+      if (p.objective == ObjectiveKind::kScore) {
+        std::vector<std::string> rwhere = cwhere;
+        rwhere.back() = "residuals";
+        diag_->Add(at_.At(rwhere,
+                          ckey + ".residuals",
+                          *c.residuals,
+                          "is for least-squares objectives, the objective is a score",
+                          "remove residuals:, or use objective.kind: corridor_least_squares"));
+        return std::nullopt;
+      }
+      terms.kind = *c.residuals == "peak" ? TermKind::kPeak : TermKind::kCorridor;
+    }
+    if (t.time_origin && p.objective != ObjectiveKind::kScore && terms.kind != TermKind::kPeak) {
+      // the runner moves t = 0 to the onset (processing.time_origin); the differentiable
+      // processing does not, so only a peak, which does not depend on t = 0, can enter
+      diag_->Add(at_.At(cwhere,
+                        ckey,
+                        c.id,
+                        fmt::format("test '{}' declares processing.time_origin, which the "
+                                    "differentiable processing does not apply",
+                                    u.test),
+                        "use residuals: peak for this corridor"));
+      return std::nullopt;
+    }
+    if (p.objective != ObjectiveKind::kScore) {
+      try {
+        CorridorTerm probe(*loaded->corridor, spec->x, spec->y, terms);
+      } catch (const std::invalid_argument& e) {
+        diag_->Add(at_.At(
+            cwhere,
+            ckey,
+            c.id,
+            fmt::format("cannot enter the {} objective: {}", raw_.objective.kind, e.what())));
+        return std::nullopt;
+      }
+    }
+    return CorridorUse{.id = c.id,
+                       .corridor = &*loaded->corridor,
+                       .x = spec->x,
+                       .y = spec->y,
+                       .weight = c.weight,
+                       .kind = terms.kind};
   }
 
   void BindHeldOut(Problem* p) {
