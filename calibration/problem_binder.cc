@@ -141,133 +141,154 @@ class Binder {
       }
       FreeParameter fp;
       fp.name = f.name.value_or(paths.front());
-      bool ok = true;
-      for (size_t k = 0; k < paths.size(); ++k) {
-        const std::string& path = paths[k];
-        const std::vector<std::string> pwhere =
-            f.path ? std::vector<std::string>{"parameters", Index(i), "path"}
-                   : std::vector<std::string>{"parameters", Index(i), "paths", Index(k)};
-        const std::string pkey = f.path ? key + ".path" : fmt::format("{}.paths[{}]", key, k);
-        const int index = t.Find(path);
-        if (index < 0) {
-          const std::string guess = DidYouMean(path, t.paths());
-          diag_->Add(at_.At(pwhere,
-                            pkey,
-                            path,
-                            fmt::format("no such parameter in body model '{}'", raw_.body_model),
-                            guess.empty()
-                                ? "see `biofid simulate --list-parameters` or the model file"
-                                : fmt::format("did you mean '{}'?", guess)));
-          ok = false;
-          continue;
-        }
-        if (const auto [it, fresh] = owner.emplace(path, fp.name); !fresh) {
-          diag_->Add(at_.At(pwhere,
-                            pkey,
-                            path,
-                            fmt::format("is already moved by free parameter '{}'", it->second),
-                            "tie paths with one 'paths:' list instead"));
-          ok = false;
-          continue;
-        }
-        const solver::ParameterSpec& spec = t.spec(index);
-        if (fp.indices.empty()) {
-          fp.dimension = spec.dimension;
-          fp.unit = spec.unit;
-          fp.lower = spec.lower;
-          fp.upper = spec.upper;
-        } else if (!(spec.dimension == fp.dimension)) {
-          diag_->Add(at_.At(pwhere,
-                            pkey,
-                            path,
-                            fmt::format("is a {}, but '{}' is a {}: tied paths share one value",
-                                        spec.dimension.Name(),
-                                        paths.front(),
-                                        fp.dimension.Name())));
-          ok = false;
-          continue;
-        }
-        fp.lower = std::max(fp.lower, spec.lower);
-        fp.upper = std::min(fp.upper, spec.upper);
-        fp.indices.push_back(index);
-        fp.paths.push_back(path);
-      }
+      const bool ok = BindPaths(f, i, paths, t, &owner, &fp);
       if (!names.insert(fp.name).second) {
         diag_->Add(at_.At(where, key + ".name", fp.name, "is given twice"));
-        ok = false;
-      }
-      if (!ok || fp.indices.empty()) continue;
-      const double declared_lower = fp.lower, declared_upper = fp.upper;
-      auto bound = [&](const std::optional<std::string>& text, const char* name, double* value) {
-        if (!text) return;
-        const auto v =
-            Quantity({"parameters", Index(i), name}, key + "." + name, *text, fp.dimension);
-        if (!v) return;
-        if (*v < declared_lower || *v > declared_upper) {
-          diag_->Add(at_.At({"parameters", Index(i), name},
-                            key + "." + name,
-                            *text,
-                            fmt::format("lies outside the declared bounds [{}, {}] {} of {}",
-                                        declared_lower,
-                                        declared_upper,
-                                        fp.dimension.SiUnit(),
-                                        fmt::join(fp.paths, ", ")),
-                            "a calibration may narrow the declared bounds, not widen them"));
-          return;
-        }
-        *value = *v;
-      };
-      bound(f.lower, "lower", &fp.lower);
-      bound(f.upper, "upper", &fp.upper);
-      if (!(fp.lower < fp.upper)) {
-        diag_->Add(at_.At(where,
-                          key,
-                          "",
-                          fmt::format("lower bound {} must be below the upper bound {} {}",
-                                      fp.lower,
-                                      fp.upper,
-                                      fp.dimension.SiUnit())));
         continue;
       }
-      fp.initial = p->start[static_cast<size_t>(fp.indices.front())];
-      if (f.initial) {
-        if (const auto v = Quantity(
-                {"parameters", Index(i), "initial"}, key + ".initial", *f.initial, fp.dimension)) {
-          fp.initial = *v;
-        }
-      }
-      if (fp.initial < fp.lower || fp.initial > fp.upper) {
-        diag_->Add(
-            at_.At(f.initial ? std::vector<std::string>{"parameters", Index(i), "initial"} : where,
-                   key + ".initial",
-                   fmt::format("{} {}", fp.initial, fp.dimension.SiUnit()),
-                   fmt::format("the start value lies outside the bounds [{}, {}] {}",
-                               fp.lower,
-                               fp.upper,
-                               fp.dimension.SiUnit()),
-                   "give 'initial:' inside the bounds"));
-        continue;
-      }
-      fp.scale = std::abs(fp.initial) > 0 ? std::abs(fp.initial) : fp.upper - fp.lower;
-      if (f.prior) {
-        const auto mean = Quantity({"parameters", Index(i), "prior", "mean"},
-                                   key + ".prior.mean",
-                                   f.prior->mean,
-                                   fp.dimension);
-        const auto sd = Quantity(
-            {"parameters", Index(i), "prior", "sd"}, key + ".prior.sd", f.prior->sd, fp.dimension);
-        if (sd && !(*sd > 0)) {
-          diag_->Add(at_.At({"parameters", Index(i), "prior", "sd"},
-                            key + ".prior.sd",
-                            f.prior->sd,
-                            "must be > 0"));
-        } else if (mean && sd) {
-          fp.prior_mean = *mean;
-          fp.prior_sd = *sd;
-        }
-      }
+      if (!ok || fp.indices.empty() || !BindValues(f, i, *p, &fp)) continue;
       p->parameters.push_back(std::move(fp));
     }
+  }
+
+  // The model parameters a free parameter moves (one path, or tied paths of one dimension, each
+  // moved by no other), with the declared bounds they share; false with a diagnostic.
+  bool BindPaths(const ParameterFile& f,
+                 size_t i,
+                 const std::vector<std::string>& paths,
+                 const solver::ParameterTable& t,
+                 std::map<std::string, std::string>* owner,
+                 FreeParameter* fp) {
+    const std::string key = fmt::format("parameters[{}]", i);
+    bool ok = true;
+    for (size_t k = 0; k < paths.size(); ++k) {
+      const std::string& path = paths[k];
+      const std::vector<std::string> pwhere =
+          f.path ? std::vector<std::string>{"parameters", Index(i), "path"}
+                 : std::vector<std::string>{"parameters", Index(i), "paths", Index(k)};
+      const std::string pkey = f.path ? key + ".path" : fmt::format("{}.paths[{}]", key, k);
+      const int index = t.Find(path);
+      if (index < 0) {
+        const std::string guess = DidYouMean(path, t.paths());
+        diag_->Add(at_.At(pwhere,
+                          pkey,
+                          path,
+                          fmt::format("no such parameter in body model '{}'", raw_.body_model),
+                          guess.empty()
+                              ? "see `biofid simulate --list-parameters` or the model file"
+                              : fmt::format("did you mean '{}'?", guess)));
+        ok = false;
+        continue;
+      }
+      if (const auto [it, fresh] = owner->emplace(path, fp->name); !fresh) {
+        diag_->Add(at_.At(pwhere,
+                          pkey,
+                          path,
+                          fmt::format("is already moved by free parameter '{}'", it->second),
+                          "tie paths with one 'paths:' list instead"));
+        ok = false;
+        continue;
+      }
+      const solver::ParameterSpec& spec = t.spec(index);
+      if (fp->indices.empty()) {
+        fp->dimension = spec.dimension;
+        fp->unit = spec.unit;
+        fp->lower = spec.lower;
+        fp->upper = spec.upper;
+      } else if (!(spec.dimension == fp->dimension)) {
+        diag_->Add(at_.At(pwhere,
+                          pkey,
+                          path,
+                          fmt::format("is a {}, but '{}' is a {}: tied paths share one value",
+                                      spec.dimension.Name(),
+                                      paths.front(),
+                                      fp->dimension.Name())));
+        ok = false;
+        continue;
+      }
+      fp->lower = std::max(fp->lower, spec.lower);
+      fp->upper = std::min(fp->upper, spec.upper);
+      fp->indices.push_back(index);
+      fp->paths.push_back(path);
+    }
+    return ok;
+  }
+
+  // A free parameter's bounds (narrowing the declared ones), start value and prior; false with
+  // a diagnostic.
+  bool BindValues(const ParameterFile& f, size_t i, const Problem& p, FreeParameter* fp) {
+    const std::vector<std::string> where = {"parameters", Index(i)};
+    const std::string key = fmt::format("parameters[{}]", i);
+    const double declared_lower = fp->lower, declared_upper = fp->upper;
+    auto bound = [&](const std::optional<std::string>& text, const char* name, double* value) {
+      if (!text) return;
+      const auto v =
+          Quantity({"parameters", Index(i), name}, key + "." + name, *text, fp->dimension);
+      if (!v) return;
+      if (*v < declared_lower || *v > declared_upper) {
+        diag_->Add(at_.At({"parameters", Index(i), name},
+                          key + "." + name,
+                          *text,
+                          fmt::format("lies outside the declared bounds [{}, {}] {} of {}",
+                                      declared_lower,
+                                      declared_upper,
+                                      fp->dimension.SiUnit(),
+                                      fmt::join(fp->paths, ", ")),
+                          "a calibration may narrow the declared bounds, not widen them"));
+        return;
+      }
+      *value = *v;
+    };
+    bound(f.lower, "lower", &fp->lower);
+    bound(f.upper, "upper", &fp->upper);
+    if (!(fp->lower < fp->upper)) {
+      diag_->Add(at_.At(where,
+                        key,
+                        "",
+                        fmt::format("lower bound {} must be below the upper bound {} {}",
+                                    fp->lower,
+                                    fp->upper,
+                                    fp->dimension.SiUnit())));
+      return false;
+    }
+    fp->initial = p.start[static_cast<size_t>(fp->indices.front())];
+    if (f.initial) {
+      if (const auto v = Quantity(
+              {"parameters", Index(i), "initial"}, key + ".initial", *f.initial, fp->dimension)) {
+        fp->initial = *v;
+      }
+    }
+    if (fp->initial < fp->lower || fp->initial > fp->upper) {
+      diag_->Add(
+          at_.At(f.initial ? std::vector<std::string>{"parameters", Index(i), "initial"} : where,
+                 key + ".initial",
+                 fmt::format("{} {}", fp->initial, fp->dimension.SiUnit()),
+                 fmt::format("the start value lies outside the bounds [{}, {}] {}",
+                             fp->lower,
+                             fp->upper,
+                             fp->dimension.SiUnit()),
+                 "give 'initial:' inside the bounds"));
+      return false;
+    }
+    fp->scale = std::abs(fp->initial) > 0 ? std::abs(fp->initial) : fp->upper - fp->lower;
+    if (f.prior) {
+      const auto mean = Quantity({"parameters", Index(i), "prior", "mean"},
+                                 key + ".prior.mean",
+                                 f.prior->mean,
+                                 fp->dimension);
+      const auto sd = Quantity(
+          {"parameters", Index(i), "prior", "sd"}, key + ".prior.sd", f.prior->sd, fp->dimension);
+      if (sd && !(*sd > 0)) {
+        diag_->Add(at_.At({"parameters", Index(i), "prior", "sd"},
+                          key + ".prior.sd",
+                          f.prior->sd,
+                          "must be > 0"));
+      } else if (mean && sd) {
+        fp->prior_mean = *mean;
+        fp->prior_sd = *sd;
+      }
+    }
+    return true;
   }
 
   void BindObjective(Problem* p) {
