@@ -21,6 +21,7 @@ std::vector<double> Linspace(double a, double b, size_t n) {
   }
   for (size_t i = 0; i < n; ++i)
     out[i] = a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
+  out[n - 1] = b;  // a + (b - a) can miss b by an ulp, and callers sample at b (as numpy does)
   return out;
 }
 

@@ -44,7 +44,7 @@ inline std::vector<double> InterpolateLinear(const std::vector<double>& x,
   return InterpolateLinearOnGrid(x, y, xq);
 }
 
-// n points evenly spaced from a to b inclusive.
+// n points evenly spaced from a to b inclusive; the last is b exactly.
 std::vector<double> Linspace(double a, double b, std::size_t n);
 
 }  // namespace biofid

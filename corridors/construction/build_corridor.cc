@@ -62,10 +62,17 @@ TimeBand TimeSections(const ArcgenResult& r, const Curve& like, size_t n) {
   }
   std::vector<double> t = Linspace(t0, t1, n), lo(n), hi(n);
   for (size_t k = 0; k < n; ++k) {
+    // the grid's ends are the region's extreme points (Linspace ends on them exactly), which
+    // always have a section
     const auto s = VerticalSection(r.envelope, t[k]);
-    // the grid's ends are the region's extreme points, which always have a section
-    lo[k] = s ? s->lower : NAN;
-    hi[k] = s ? s->upper : NAN;
+    if (!s) {
+      ThrowInputError({.key = "specimens",
+                       .value = fmt::format("t = {} s", t[k]),
+                       .rule = "ARCGen's corridor region has no vertical section at this time",
+                       .fix = "increase grid or points"});
+    }
+    lo[k] = s->lower;
+    hi[k] = s->upper;
   }
   return TimeBand{.lower = CurveOf("arcgen_lower", like, t, lo),
                   .upper = CurveOf("arcgen_upper", like, t, hi),

@@ -15,6 +15,9 @@ TEST_CASE("linear interpolation reproduces a line exactly and holds the ends") {
   CHECK(v[1] == Approx(3.0));
   CHECK(v[2] == Approx(6.0));
   CHECK(Linspace(0, 1, 5) == std::vector<double>{0, 0.25, 0.5, 0.75, 1.0});
+  // the end is b itself: 0.1 + (0.3 - 0.1) is 0.30000000000000004
+  CHECK(Linspace(0.1, 0.3, 3).back() == 0.3);
+  CHECK(Linspace(0.0437312, 0.299, 250).back() == 0.299);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "core/atomic_file.h"
 #include "core/interpolate.h"
+#include "corridors/construction/build_corridor.h"
 #include "corridors/construction/mean_sd.h"
 #include "corridors/data_file.h"
 #include "tests/corridors/sha256.h"
@@ -273,6 +274,31 @@ TEST_CASE("NBDL 15 g: biofid's pointwise mean -+ 1 sample SD reproduces the publ
     }
     CHECK(worst <= 1e-9 * range);
     CHECK(worst_population > 1e-3 * range);  // the population SD does not match
+  }
+}
+
+TEST_CASE("NBDL 15 g: an ARCGen time band of every channel is finite to its last section") {
+  // the grid of vertical sections ends on the region's last time; computed as t0 + (t1 - t0)
+  // it missed it by an ulp for the head's x displacement, and the band ended in NaN
+  const char* channels[] = {"Head_XDisp", "Head_ZDisp", "Head_YrotDisp", "T1_XDisp"};
+  const char* volunteers[] = {
+      "PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"};
+  for (const char* ch : channels) {
+    INFO(ch);
+    const auto data =
+        LoadDataFile(kData / "sled_volunteer_pmhs/nbdl_15g_frontal" / (std::string(ch) + ".csv"));
+    SpecimenSet set{.curves = {}, .time_history = true};
+    for (const char* v : volunteers) set.curves.push_back(data.ReadCurveAsStored(v));
+    const ConstructedBand built = BuildCorridor(set, {.method = "arcgen"});
+    const auto& band = std::get<TimeBand>(built.band);
+    for (const Curve* c : {&band.lower, &band.upper}) {
+      REQUIRE(c->size() == 250);
+      for (size_t k = 0; k < c->size(); ++k) {
+        INFO(c->name << " point " << k);
+        REQUIRE(std::isfinite(c->x[k]));
+        REQUIRE(std::isfinite(c->y[k]));
+      }
+    }
   }
 }
 

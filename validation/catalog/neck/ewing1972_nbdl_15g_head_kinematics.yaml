@@ -52,8 +52,8 @@ corridors:
     y: head_cg_x
     file: corridors/data/sled_volunteer_pmhs/nbdl_15g_frontal/Head_XDisp.csv
     specimens: [PID1635, PID1636, PID1637, PID1638, PID1639, PID1641, PID1644]
-    construct: {method: meansd, step: 0.5 ms}
-    description: pointwise mean -+ 1 SD (sample) of the seven volunteers' head x displacement (ARCGen's corridor of these curves ends in a NaN point; see notes)
+    construct: {method: arcgen}
+    description: ARCGen characteristic average and corridor of the seven volunteers' head x displacement
   - id: head_cg_z
     kind: specimens
     x: time
@@ -82,7 +82,4 @@ notes: >
   and neck co-contraction 0.5; the neck controller's gains are assumed (am50.yaml); the calibration
   problem calibration/problems/nbdl_neck_controller.yaml fits the reaction time and the
   co-contraction to this test.
-  The head x corridor is the pointwise mean -+ 1 SD: biofid's ARCGen construction of these seven
-  curves returns a boundary whose last point is NaN (two volunteers rebound at 205-210 ms, the
-  others at 300 ms), a construction problem left to corridors/construction. Gated by the catalog's
-  policy (validation/catalog/gate.yaml).
+  Gated by the catalog's policy (validation/catalog/gate.yaml).
