@@ -232,6 +232,14 @@ TEST_CASE("Ivarsson 2009 and Harden: peaks as the README tabulates them") {
   CHECK(tib1.at * 1e3 == Approx(1.12).margin(0.005));
 }
 
+// The seven NBDL 15 g volunteers and the data file of one of their channels.
+constexpr const char* kNbdlVolunteers[] = {
+    "PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"};
+
+DataFile NbdlChannel(const std::string& channel) {
+  return LoadDataFile(kData / "sled_volunteer_pmhs/nbdl_15g_frontal" / (channel + ".csv"));
+}
+
 TEST_CASE("NBDL 15 g: biofid's pointwise mean -+ 1 sample SD reproduces the published statistics") {
   const char* channels[] = {"Head_XDisp",
                             "Head_ZDisp",
@@ -244,14 +252,11 @@ TEST_CASE("NBDL 15 g: biofid's pointwise mean -+ 1 sample SD reproduces the publ
                             "T1_YrotDisp",
                             "T1_XAccel",
                             "T1_ZAccel"};
-  const char* volunteers[] = {
-      "PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"};
   for (const char* ch : channels) {
     INFO(ch);
-    const auto data =
-        LoadDataFile(kData / "sled_volunteer_pmhs/nbdl_15g_frontal" / (std::string(ch) + ".csv"));
+    const auto data = NbdlChannel(ch);
     std::vector<Curve> set;
-    for (const char* v : volunteers) set.push_back(data.ReadCurveAsStored(v));
+    for (const char* v : kNbdlVolunteers) set.push_back(data.ReadCurveAsStored(v));
     const Curve mean = data.ReadCurveAsStored("pointwise_mean");
     const Curve upper = data.ReadCurveAsStored("mean_plus_1sd");
     const Curve lower = data.ReadCurveAsStored("mean_minus_1sd");
@@ -281,14 +286,11 @@ TEST_CASE("NBDL 15 g: an ARCGen time band of every channel is finite to its last
   // the grid of vertical sections ends on the region's last time; computed as t0 + (t1 - t0)
   // it missed it by an ulp for the head's x displacement, and the band ended in NaN
   const char* channels[] = {"Head_XDisp", "Head_ZDisp", "Head_YrotDisp", "T1_XDisp"};
-  const char* volunteers[] = {
-      "PID1635", "PID1636", "PID1637", "PID1638", "PID1639", "PID1641", "PID1644"};
   for (const char* ch : channels) {
     INFO(ch);
-    const auto data =
-        LoadDataFile(kData / "sled_volunteer_pmhs/nbdl_15g_frontal" / (std::string(ch) + ".csv"));
+    const auto data = NbdlChannel(ch);
     SpecimenSet set{.curves = {}, .time_history = true};
-    for (const char* v : volunteers) set.curves.push_back(data.ReadCurveAsStored(v));
+    for (const char* v : kNbdlVolunteers) set.curves.push_back(data.ReadCurveAsStored(v));
     const ConstructedBand built = BuildCorridor(set, {.method = "arcgen"});
     const auto& band = std::get<TimeBand>(built.band);
     for (const Curve* c : {&band.lower, &band.upper}) {
