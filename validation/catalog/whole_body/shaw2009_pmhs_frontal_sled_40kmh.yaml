@@ -43,6 +43,7 @@ channels:
   - {name: lap_belt_force, quantity: force, unit: kN, description: "lap belt force (Shaw: outer lap belt)"}
   - {name: t1_ax, quantity: acceleration, unit: g, description: "T1 x acceleration in space"}
   - {name: t8_ax, quantity: acceleration, unit: g, description: "T8 x acceleration in space"}
+  - {name: l2_ax, quantity: acceleration, unit: g, description: "L2 x acceleration in space"}
   - {name: head_acceleration, quantity: acceleration, unit: g, description: resultant in-plane head CG acceleration (for HIC)}
 processing:
   sample_interval: 1 ms
@@ -84,6 +85,12 @@ corridors:
      lower_file: corridors/data/sled_volunteer_pmhs/shaw2009_gs1_pmhs_frontal_sled/T8_x_acc_neg.csv,
      upper_file: corridors/data/sled_volunteer_pmhs/shaw2009_gs1_pmhs_frontal_sled/T8_x_acc_pos.csv,
      description: "T8 x acceleration, mean and corridor (unit read as g)"}
+  - {id: l2_ax, kind: time_band, x: time, y: l2_ax,
+     file: corridors/data/sled_volunteer_pmhs/shaw2009_gs1_pmhs_frontal_sled/L2_x_acc.csv,
+     mean: mean, lower: lower, upper: upper,
+     lower_file: corridors/data/sled_volunteer_pmhs/shaw2009_gs1_pmhs_frontal_sled/L2_x_acc_neg.csv,
+     upper_file: corridors/data/sled_volunteer_pmhs/shaw2009_gs1_pmhs_frontal_sled/L2_x_acc_pos.csv,
+     description: "L2 x acceleration, mean and corridor (unit read as g)"}
 ratings:
   - {method: iso18571, corridor: head_x, weight: 0.15}
   - {method: iso18571, corridor: t1_x, weight: 0.15}
@@ -94,6 +101,7 @@ ratings:
   - {method: iso18571, corridor: lap_belt_force, weight: 0.1}
   - {method: iso18571, corridor: t1_ax, weight: 0.1}
   - {method: iso18571, corridor: t8_ax, weight: 0.1}
+  - {method: iso18571, corridor: l2_ax, weight: 0.1}
 injury_criteria:
   - {criterion: hic36, channels: [head_acceleration]}
 notes: >
@@ -106,4 +114,7 @@ notes: >
   assumed. The model's belts and chest have no hysteresis (docs/models.md): a strong rebound after
   the peak excursion, which the 150 ms rating window partly excludes. Gated by the
   catalog's policy (validation/catalog/gate.yaml), where it is a known failure: the model misses
-  this test (docs/models.md, "The sled tests against their corridors").
+  this test (docs/models.md, "The sled tests against their corridors"). Of the published data
+  two channels are not rated: the lower shoulder belt force (the model's shoulder belt is one
+  belt with one force, the upper one's) and the sternum's x displacement relative to T8 (the
+  model's sternum moves relative to the upper thorax body, not to a T8 of its own).
