@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <regex>
 #include <set>
 #include <tuple>
@@ -90,6 +91,16 @@ Sidecar ReadSidecar(const std::filesystem::path& file) {
                                  std::to_string(f.name_row),
                                  fmt::format("must be at most header_rows = {}", f.header_rows)));
   }
+  if (!f.name_regex.empty()) {
+    try {
+      std::regex check(f.name_regex);
+    } catch (const std::regex_error& e) {
+      ThrowInputError(out.at.AtKey("format.name_regex",
+                                   f.name_regex,
+                                   fmt::format("is not a regular expression: {}", e.what()),
+                                   "e.g. '^(.*)_force$' (group 1 is the curve name)"));
+    }
+  }
   if (f.layout == "explicit" && f.curves.empty()) {
     ThrowInputError(
         out.at.AtKey("format.curves",
@@ -115,6 +126,8 @@ class DataFileLoader {
         table_(ReadCsv(file,
                        {.delimiter = f_.delimiter == "auto" ? '\0' : f_.delimiter[0],
                         .header_rows = f_.header_rows})) {
+    // ReadSidecar checked that it compiles
+    if (!f_.name_regex.empty()) name_regex_.emplace(f_.name_regex);
     out_.path = file.string();
     out_.provenance = std::move(sidecar.provenance);
   }
@@ -147,9 +160,9 @@ class DataFileLoader {
   // The curve name of a layout column: its header, through name_regex.
   std::string HeaderName(size_t column) const {
     std::string name = Header(column);
-    if (!f_.name_regex.empty()) {
+    if (name_regex_) {
       std::smatch m;
-      if (std::regex_search(name, m, std::regex(f_.name_regex)) && m.size() > 1) name = m[1];
+      if (std::regex_search(name, m, *name_regex_) && m.size() > 1) name = m[1];
     }
     return name;
   }
@@ -639,6 +652,7 @@ class DataFileLoader {
   DataFile out_;
   Diagnostics diag_;
   std::map<std::string, std::string> column_units_;  // header -> unit
+  std::optional<std::regex> name_regex_;             // format.name_regex, compiled once
 };
 
 DataFile LoadDataFile(const std::filesystem::path& file) { return LoadDataFileAt(file, 0); }

@@ -69,6 +69,10 @@ RegisterSeedMaker::RegisterSeedMaker(const char* name, SeedMaker maker) {
 std::optional<std::string> InputFrom(const std::string& name, const std::filesystem::path& file) {
   const auto it = SeedMakers().find(name);
   if (it != SeedMakers().end()) return it->second(file);
+  return FileBytes(file);
+}
+
+std::string FileBytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }

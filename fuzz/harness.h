@@ -51,6 +51,8 @@ struct RegisterSeedMaker {
 };
 // The input `file` gives the harness `name`: the seed maker's, else the file's bytes.
 std::optional<std::string> InputFrom(const std::string& name, const std::filesystem::path& file);
+// A file's bytes (a saved finding is already a harness's input).
+std::string FileBytes(const std::filesystem::path& file);
 
 }  // namespace biofid::fuzz
 

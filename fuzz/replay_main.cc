@@ -1,9 +1,11 @@
 // Replays inputs through the harnesses without libFuzzer, in any build:
 //   fuzz_replay HARNESS FILE_OR_FOLDER...                  exit 0 when every input was handled
+//   fuzz_replay HARNESS --raw fuzz/regressions/HARNESS SEEDS...   regressions as they are
 //   fuzz_replay --write-corpus DIR HARNESS FILE_OR_FOLDER...  writes them as a seed corpus
 //   fuzz_replay --show-refusals HARNESS ...            prints why each refused input was refused
 // A folder stands for every file below it (README.md files aside); a shipped file becomes the
-// harness's input through its seed maker (fuzz/harness.h). A finding aborts (or trips a
+// harness's input through its seed maker (fuzz/harness.h); a path after --raw (what the fuzzer
+// saved: already the harness's input) is taken byte for byte. A finding aborts (or trips a
 // sanitizer) as it did under the fuzzer.
 #include <cstdint>
 #include <cstdio>
@@ -17,15 +19,26 @@
 namespace {
 namespace fs = std::filesystem;
 
+struct Input {
+  fs::path file;
+  bool raw = false;  // the harness's input as it is (after --raw), not a shipped file to convert
+};
+
 // The files named, folders expanded; false when a path does not exist.
-bool CollectInputs(const std::vector<fs::path>& paths, std::vector<fs::path>* inputs) {
-  for (const fs::path& p : paths) {
+bool CollectInputs(const std::vector<std::string>& args, std::vector<Input>* inputs) {
+  bool raw = false;
+  for (const fs::path p : args) {
+    if (p == "--raw") {
+      raw = true;
+      continue;
+    }
     if (fs::is_directory(p)) {
       for (const auto& e : fs::recursive_directory_iterator(p)) {
-        if (e.is_regular_file() && e.path().filename() != "README.md") inputs->push_back(e.path());
+        if (e.is_regular_file() && e.path().filename() != "README.md")
+          inputs->push_back({e.path(), raw});
       }
     } else if (fs::is_regular_file(p)) {
-      inputs->push_back(p);
+      inputs->push_back({p, raw});
     } else {
       std::fprintf(stderr, "fuzz_replay: %s: no such file or folder\n", p.c_str());
       return false;
@@ -48,7 +61,8 @@ int main(int argc, char** argv) {
   }
   if (args.empty()) {
     std::fprintf(stderr,
-                 "usage: fuzz_replay [--show-refusals] [--write-corpus DIR] HARNESS FILE_OR_FOLDER...\n"
+                 "usage: fuzz_replay [--show-refusals] [--write-corpus DIR] HARNESS [--raw] "
+                 "FILE_OR_FOLDER...\n"
                  "harnesses: %s\n",
                  biofid::fuzz::HarnessNames().c_str());
     return 2;
@@ -62,12 +76,13 @@ int main(int argc, char** argv) {
                  biofid::fuzz::HarnessNames().c_str());
     return 2;
   }
-  std::vector<fs::path> inputs;
+  std::vector<Input> inputs;
   if (!CollectInputs({args.begin() + 1, args.end()}, &inputs)) return 2;
   if (!corpus.empty()) fs::create_directories(corpus);
   size_t used = 0;
-  for (const fs::path& p : inputs) {
-    const std::optional<std::string> data = biofid::fuzz::InputFrom(name, p);
+  for (const Input& p : inputs) {
+    const std::optional<std::string> data = p.raw ? biofid::fuzz::FileBytes(p.file)
+                                                  : biofid::fuzz::InputFrom(name, p.file);
     if (!data) continue;
     ++used;
     if (!corpus.empty()) {

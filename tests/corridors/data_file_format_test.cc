@@ -191,6 +191,14 @@ TEST_CASE("every mistake in a read format is named") {
         e,
         Contains("misaligned.csv:3: c: columns 't' and 'f' do not have values on the same rows"));
   }
+  SECTION("a name_regex that is not a regular expression (found by fuzzing: it aborted)") {
+    const auto e = LoadError(Write("bad_regex",
+                                   "t;R_6_f\n0;0\n1;1\n",
+                                   "  delimiter: \";\"\n  layout: columns\n  x_unit: ms\n"
+                                   "  y_unit: kN\n  name_regex: \"R_[0-9\"\n"));
+    CHECK_THAT(e, Contains("format.name_regex = \"R_[0-9\": is not a regular expression"));
+    CHECK_THAT(e, Contains("bad_regex.csv.provenance.yaml:"));
+  }
   SECTION("a cell that is not a number") {
     const auto e = LoadError(
         Write("nan_cell", "t;f\n0;0\n1;nan\n", format_with("    - {name: c, x: t, y: f}\n")));
