@@ -211,30 +211,8 @@ class TestCaseChecker {
           at_.At({"corridors", Index(i), "y"}, key + ".y", c.y, "is not a channel of the test"));
     if (!x_dim || !y_dim) return out;
     const bool time_axis = *x_dim == Dimension::Time();
-    if (c.kind == "time_band" && !time_axis) {
-      diag_->Add(
-          at_.At({"corridors", Index(i), "x"}, key + ".x", c.x, "a time_band needs x: time"));
-    }
-    if (c.kind == "xy_band" && time_axis) {
-      diag_->Add(at_.At({"corridors", Index(i), "x"},
-                        key + ".x",
-                        c.x,
-                        "an xy_band needs a channel on x; use time_band for time histories"));
-    }
     const bool band = c.kind == "time_band" || c.kind == "xy_band";
-    if (band && (!c.lower || !c.upper)) {
-      diag_->Add(
-          at_.At(where, key, "", fmt::format("a {} needs 'lower' and 'upper' curves", c.kind)));
-    }
-    if (c.kind == "specimens" && (!c.specimens || c.specimens->empty())) {
-      diag_->Add(at_.At(where, key, "", "a specimen set needs the 'specimens' curve names"));
-    }
-    if (c.construct && c.kind != "specimens") {
-      diag_->Add(at_.At({"corridors", Index(i), "construct"},
-                        key + ".construct",
-                        "",
-                        "only a specimens corridor can be constructed into a band"));
-    }
+    CheckShape(c, i, time_axis);
     if (c.kind == "peak") {
       LoadPeak(c, *y_dim, where, key, &out);
       return out;
@@ -276,6 +254,51 @@ class TestCaseChecker {
                         *c.xy_part,
                         "applies to x-y corridors only"));
     }
+    ReadData(c, i, path, path_text, *x_dim, *y_dim, &out);
+    return out;
+  }
+
+  // The fields a corridor of its kind needs, and only those (x: time for a time band, a
+  // channel for an x-y band, lower and upper for a band, curve names for a specimen set).
+  void CheckShape(const CorridorSpec& c, size_t i, bool time_axis) {
+    const std::vector<std::string> where = {"corridors", Index(i)};
+    const std::string key = fmt::format("corridors[{}]", i);
+    const bool band = c.kind == "time_band" || c.kind == "xy_band";
+    if (c.kind == "time_band" && !time_axis) {
+      diag_->Add(
+          at_.At({"corridors", Index(i), "x"}, key + ".x", c.x, "a time_band needs x: time"));
+    }
+    if (c.kind == "xy_band" && time_axis) {
+      diag_->Add(at_.At({"corridors", Index(i), "x"},
+                        key + ".x",
+                        c.x,
+                        "an xy_band needs a channel on x; use time_band for time histories"));
+    }
+    if (band && (!c.lower || !c.upper)) {
+      diag_->Add(
+          at_.At(where, key, "", fmt::format("a {} needs 'lower' and 'upper' curves", c.kind)));
+    }
+    if (c.kind == "specimens" && (!c.specimens || c.specimens->empty())) {
+      diag_->Add(at_.At(where, key, "", "a specimen set needs the 'specimens' curve names"));
+    }
+    if (c.construct && c.kind != "specimens") {
+      diag_->Add(at_.At({"corridors", Index(i), "construct"},
+                        key + ".construct",
+                        "",
+                        "only a specimens corridor can be constructed into a band"));
+    }
+  }
+
+  // The corridor's data file (and the files of boundaries published apart) into `out`; the data
+  // file's own messages, each once, at the test's line that names what they are about.
+  void ReadData(const CorridorSpec& c,
+                size_t i,
+                const std::filesystem::path& path,
+                const std::string& path_text,
+                Dimension x_dim,
+                Dimension y_dim,
+                LoadedCorridor* out) {
+    const std::string key = fmt::format("corridors[{}]", i);
     try {
       const corridors::DataFile data = corridors::LoadDataFile(path);
       // the boundaries published as files of their own
@@ -284,9 +307,9 @@ class TestCaseChecker {
         if (f && !others.count(*f))
           others.emplace(*f, corridors::LoadDataFile(ResolveDataPath(*f, options_.data_root)));
       }
-      out.data_file = path.string();
-      out.provenance = data.provenance;
-      out.corridor = BuildCorridor(c, data, others, *x_dim, *y_dim);
+      out->data_file = path.string();
+      out->provenance = data.provenance;
+      out->corridor = BuildCorridor(c, data, others, x_dim, y_dim);
     } catch (const InputError& e) {
       // the data file's own messages, once: nothing that follows from them is reported
       for (const auto& d : e.diagnostics()) {
@@ -301,9 +324,8 @@ class TestCaseChecker {
           diag_->Add(d.file.empty() || d.file == path.string() ? CurveProblem(d, c, i) : d);
         }
       }
-      out.failed = true;
+      out->failed = true;
     }
-    return out;
   }
 
   // A data file's complaint about a curve the test names (an unknown curve, a unit of another
