@@ -93,6 +93,92 @@ int GateVerdict::failures() const {
   return n;
 }
 
+namespace {
+
+// The policy's verdict on one test: errored, a known failure that passes now, or a gated test
+// below its threshold fail; a known failure that fails is noted.
+void PolicyVerdict(const CaseResult& t,
+                   GateLine* line,
+                   std::vector<std::string>* why,
+                   std::vector<std::string>* notes) {
+  const bool known = !t.gate.known_failure.empty();
+  if (t.status == CaseStatus::kErrored) {
+    line->ok = false;
+    why->push_back("errored: " + t.error);
+  } else if (known && t.status == CaseStatus::kPassed) {
+    line->ok = false;
+    why->push_back(fmt::format(
+        "a known failure passes now (score {:.3f} >= threshold {:.3f}): take it off the "
+        "known-failure list (gate.yaml) or say why it stays",
+        *t.score,
+        t.gate.threshold));
+  } else if (t.gate.enabled && t.status == CaseStatus::kFailed) {
+    line->ok = false;
+    why->push_back(fmt::format("score {:.3f} < threshold {:.3f}", *t.score, t.gate.threshold));
+  }
+  if (known && t.status == CaseStatus::kFailed) {
+    notes->push_back("known failure: " + t.gate.known_failure);
+  }
+}
+
+// A test against its baseline result: a drop beyond --max-drop, a score that is gone, and
+// each rating's own drop (CompareRatings, into `rating_lines`).
+void CompareWithBaseline(const CaseResult& t,
+                         const CaseResult& b,
+                         const GateOptions& o,
+                         GateLine* line,
+                         std::vector<std::string>* why,
+                         std::vector<std::string>* notes,
+                         std::vector<GateLine>* rating_lines) {
+  line->baseline = b.score;
+  if (t.score && b.score) {
+    const double drop = *b.score - *t.score;
+    if (drop > o.max_drop + kScoreTolerance) {
+      line->ok = false;
+      why->push_back(
+          fmt::format("dropped {:.3f} since the baseline (more than {:.3f})", drop, o.max_drop));
+    }
+  } else if (b.score && !t.score && t.status != CaseStatus::kErrored &&
+             t.status != CaseStatus::kNotRun) {
+    line->ok = false;
+    why->push_back(fmt::format("scored {:.3f} in the baseline, not rated now", *b.score));
+  }
+  if (b.status == CaseStatus::kErrored && t.status != CaseStatus::kErrored)
+    notes->push_back("errored in the baseline");
+  if (b.score && t.status == CaseStatus::kNotRun)
+    notes->push_back(fmt::format("scored {:.3f} in the baseline, not run now", *b.score));
+  CompareRatings(t, b, o, rating_lines);
+  const auto failing = std::count_if(
+      rating_lines->begin(), rating_lines->end(), [](const GateLine& r) { return !r.ok; });
+  if (failing > 0) {
+    line->ok = false;
+    why->push_back(
+        fmt::format("{} rating score{} dropped (below)", failing, failing == 1 ? "" : "s"));
+  }
+}
+
+// The baseline's tests this run does not have, each a line that does not fail the gate.
+void AddMissingFromRun(const RunResult& run, const GateOptions& o, GateVerdict* v) {
+  if (o.baseline) {
+    std::map<std::string, bool> in_run;
+    for (const auto& t : run.tests) in_run[t.id] = true;
+    for (const auto& b : o.baseline->tests) {
+      if (in_run.count(b.id)) continue;
+      v->lines.push_back({.id = b.id,
+                          .rating = {},
+                          .status = "missing",
+                          .score = {},
+                          .baseline = b.score,
+                          .threshold = b.gate.threshold,
+                          .gated = b.gate.enabled,
+                          .ok = true,
+                          .reason = "in the baseline, not in this run"});
+    }
+  }
+}
+
+}  // namespace
+
 GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
   if (!(o.max_drop >= 0 && o.max_drop <= 1)) {
     ThrowInputError({.key = "--max-drop",
@@ -121,23 +207,7 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
                   .gated = t.gate.enabled,
                   .known_failure = known};
     std::vector<std::string> why, notes;
-    if (t.status == CaseStatus::kErrored) {
-      line.ok = false;
-      why.push_back("errored: " + t.error);
-    } else if (known && t.status == CaseStatus::kPassed) {
-      line.ok = false;
-      why.push_back(fmt::format(
-          "a known failure passes now (score {:.3f} >= threshold {:.3f}): take it off the "
-          "known-failure list (gate.yaml) or say why it stays",
-          *t.score,
-          t.gate.threshold));
-    } else if (t.gate.enabled && t.status == CaseStatus::kFailed) {
-      line.ok = false;
-      why.push_back(fmt::format("score {:.3f} < threshold {:.3f}", *t.score, t.gate.threshold));
-    }
-    if (known && t.status == CaseStatus::kFailed) {
-      notes.push_back("known failure: " + t.gate.known_failure);
-    }
+    PolicyVerdict(t, &line, &why, &notes);
     std::vector<GateLine> rating_lines;
     if (o.baseline) {
       const auto it = base.find(t.id);
@@ -153,32 +223,7 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
         }
         notes.push_back("new: not in the baseline");
       } else {
-        const CaseResult& b = *it->second;
-        line.baseline = b.score;
-        if (t.score && b.score) {
-          const double drop = *b.score - *t.score;
-          if (drop > o.max_drop + kScoreTolerance) {
-            line.ok = false;
-            why.push_back(fmt::format(
-                "dropped {:.3f} since the baseline (more than {:.3f})", drop, o.max_drop));
-          }
-        } else if (b.score && !t.score && t.status != CaseStatus::kErrored &&
-                   t.status != CaseStatus::kNotRun) {
-          line.ok = false;
-          why.push_back(fmt::format("scored {:.3f} in the baseline, not rated now", *b.score));
-        }
-        if (b.status == CaseStatus::kErrored && t.status != CaseStatus::kErrored)
-          notes.push_back("errored in the baseline");
-        if (b.score && t.status == CaseStatus::kNotRun)
-          notes.push_back(fmt::format("scored {:.3f} in the baseline, not run now", *b.score));
-        CompareRatings(t, b, o, &rating_lines);
-        const auto failing = std::count_if(
-            rating_lines.begin(), rating_lines.end(), [](const GateLine& r) { return !r.ok; });
-        if (failing > 0) {
-          line.ok = false;
-          why.push_back(
-              fmt::format("{} rating score{} dropped (below)", failing, failing == 1 ? "" : "s"));
-        }
+        CompareWithBaseline(t, *it->second, o, &line, &why, &notes, &rating_lines);
       }
     }
     if (why.empty()) {
@@ -194,22 +239,7 @@ GateVerdict EvaluateGate(const RunResult& run, const GateOptions& o) {
     for (auto& r : rating_lines) v.lines.push_back(std::move(r));
   }
   missing.ThrowIfAny();
-  if (o.baseline) {
-    std::map<std::string, bool> in_run;
-    for (const auto& t : run.tests) in_run[t.id] = true;
-    for (const auto& b : o.baseline->tests) {
-      if (in_run.count(b.id)) continue;
-      v.lines.push_back({.id = b.id,
-                         .rating = {},
-                         .status = "missing",
-                         .score = {},
-                         .baseline = b.score,
-                         .threshold = b.gate.threshold,
-                         .gated = b.gate.enabled,
-                         .ok = true,
-                         .reason = "in the baseline, not in this run"});
-    }
-  }
+  AddMissingFromRun(run, o, &v);
   return v;
 }
 
