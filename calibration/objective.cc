@@ -15,7 +15,7 @@ using solver::IsFiniteScalar;
 }  // namespace
 
 Objective::Objective(const Problem& problem, const validation::Catalog& catalog)
-    : problem_(problem), catalog_(catalog), runner_(catalog) {
+    : problem_(problem), runner_(catalog) {
   for (const FreeParameter& f : problem_.parameters) {
     parameters_.push_back({.name = f.name,
                            .si_unit = f.dimension.SiUnit(),

@@ -73,8 +73,7 @@ class Objective final : public FitProblem {
                                 std::string* why) const;
 
   const Problem& problem_;
-  const validation::Catalog& catalog_;
-  validation::Runner runner_;
+  validation::Runner runner_;  // holds the catalog
   std::vector<FitParameter> parameters_;
   std::vector<FitConstraint> constraints_;
   std::vector<TestTerms> tests_;
