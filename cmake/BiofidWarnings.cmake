@@ -32,5 +32,9 @@ function(biofid_library name)
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/biofid>)
   target_link_libraries(${name} PUBLIC $<BUILD_INTERFACE:biofid_options> ${ARG_DEPENDS}
                         PRIVATE ${ARG_PRIVATE_DEPENDS})
+  if(BIOFID_SANITIZE)
+    # an instrumented archive needs the sanitizers' runtimes wherever it is linked, installed too
+    target_link_options(${name} INTERFACE -fsanitize=address,undefined)
+  endif()
   install(TARGETS ${name} EXPORT biofidTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()

@@ -679,9 +679,11 @@ std::vector<std::filesystem::path> CatalogFiles(const std::filesystem::path& cat
   std::vector<std::filesystem::path> files;
   std::error_code ec;
   if (!std::filesystem::is_directory(catalog_dir, ec)) {
-    ThrowInputError({.file = catalog_dir.string(),
-                     .rule = "the catalog folder does not exist",
-                     .fix = "pass --catalog DIR"});
+    const bool exists = std::filesystem::exists(catalog_dir, ec);
+    ThrowInputError(
+        {.file = catalog_dir.string(),
+         .rule = exists ? "is a file, not a catalog folder" : "the catalog folder does not exist",
+         .fix = "pass --catalog DIR"});
   }
   const auto policy = GatePolicyPath(catalog_dir);
   for (const auto& e : std::filesystem::recursive_directory_iterator(catalog_dir)) {

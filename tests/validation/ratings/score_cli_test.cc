@@ -97,7 +97,7 @@ TEST_CASE("iso18571 against a specimen set is the standard against the set's mea
   CHECK(mid["R"].get<double>() != mean["R"].get<double>());
 }
 
-TEST_CASE("--resample rates a non-uniform or float-rounded reference as the uniform one") {
+TEST_CASE("biofid score --resample rates a non-uniform or float-rounded reference as uniform") {
   // the same piecewise-linear reference, sampled two other ways: with extra samples at the
   // midpoints of some intervals (non-uniform; the midpoints lie on the line, so resampling
   // onto the 0.1 ms grid gives the original samples back), and with times in single precision
