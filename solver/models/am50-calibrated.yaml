@@ -18,35 +18,43 @@
 #
 # scores (validation::Runner, as `biofid run` reports them):
 #   test                         role       before   after    gate  status after
-#   lebarbe2012_hub_4.3ms        fitted      0.998   0.997    0.50  passed
-#   lebarbe2012_hub_6.7ms        fitted      0.726   0.983    0.50  passed
-#   ivarsson2009_femur_bending   fitted      1.000   1.000    0.80  passed
-#   harden2021_tibia_lateral_bending held out    0.309   0.292    0.30  failed
-#   iwamoto2009_biceps_indentation_0.16pct held out        -       -    0.50  not_rated
-#   iwamoto2009_biceps_indentation_5pct held out        -       -    0.50  not_rated
-#   kajzer1997_knee_bending_40kmh held out        -       -    0.50  not_rated
-#   kajzer1997_knee_shear_40kmh  held out        -       -    0.50  not_rated
-#   kajzer1999_knee_bending_20kmh held out        -       -    0.50  not_rated
-#   kajzer1999_knee_shear_20kmh  held out        -       -    0.50  not_rated
-#   kent2004_tabletop_belt       held out    0.883   0.416    0.50  failed
-#   kent2004_tabletop_double_belt held out    0.215   0.427    0.50  failed
-#   kent2004_tabletop_hub        held out    0.547   0.354    0.50  failed
-#   kroell1971_hub_16mph         held out    0.553   0.790    0.50  passed
-#   viano1989_lateral_abdomen_4.8ms held out    0.475   0.475    0.40  passed
-#   viano1989_lateral_abdomen_6.8ms held out    0.770   0.770    0.65  passed
-#   viano1989_lateral_abdomen_9.4ms held out    0.803   0.803    0.70  passed
-#   viano1989_lateral_pelvis_5.2ms held out    0.397   0.397    0.50  failed
-#   viano1989_lateral_pelvis_9.8ms held out    0.316   0.316    0.50  failed
-#   viano1989_lateral_thorax_4.4ms held out    0.584   0.584    0.50  passed
-#   viano1989_lateral_thorax_6.5ms held out    0.818   0.818    0.70  passed
-#   viano1989_lateral_thorax_9.5ms held out    0.783   0.783    0.70  passed
-#   yamada1970_femur_bending     held out        -       -    0.50  not_rated
-#   yamada1970_fibula_bending    held out        -       -    0.50  not_rated
-#   yamada1970_tibia_bending     held out        -       -    0.50  not_rated
+#   lebarbe2012_hub_4.3ms        fitted      0.998   0.997    0.58  passed
+#   lebarbe2012_hub_6.7ms        fitted      0.726   0.983    0.58  passed
+#   ivarsson2009_femur_bending   fitted      1.000   1.000    0.58  passed
+#   ewing1972_nbdl_15g_head_acceleration held out    0.565   0.565    0.58  failed
+#   ewing1972_nbdl_15g_head_kinematics held out    0.543   0.543    0.58  failed
+#   harden2021_tibia_lateral_bending held out    0.296   0.277    0.58  failed
+#   iwamoto2009_biceps_indentation_0.16pct held out        -       -    0.58  not_rated
+#   iwamoto2009_biceps_indentation_5pct held out        -       -    0.58  not_rated
+#   kajzer1997_knee_bending_40kmh held out        -       -    0.58  not_rated
+#   kajzer1997_knee_shear_40kmh  held out        -       -    0.58  not_rated
+#   kajzer1999_knee_bending_20kmh held out        -       -    0.58  not_rated
+#   kajzer1999_knee_shear_20kmh  held out        -       -    0.58  not_rated
+#   kent2004_tabletop_belt       held out    0.883   0.266    0.58  failed
+#   kent2004_tabletop_double_belt held out    0.911   0.277    0.58  failed
+#   kent2004_tabletop_hub        held out    0.515   0.232    0.58  failed
+#   kroell1971_hub_16mph         held out    0.502   0.711    0.58  passed
+#   lit002_volunteer_car_braking_1g held out        -       -    0.58  not_rated
+#   lit002_volunteer_sled_3.8g   held out        -       -    0.58  not_rated
+#   miller2013_nearside_lateral_sled_3ms held out    0.403   0.403    0.58  failed
+#   miller2013_nearside_lateral_sled_8ms held out    0.268   0.268    0.58  failed
+#   shaw2009_pmhs_frontal_sled_40kmh held out    0.383   0.376    0.58  failed
+#   vezin2001_pmhs_frontal_sled_50kmh_load_limiter held out        -       -    0.58  not_rated
+#   viano1989_lateral_abdomen_4.8ms held out    0.440   0.440    0.58  failed
+#   viano1989_lateral_abdomen_6.8ms held out    0.838   0.838    0.58  passed
+#   viano1989_lateral_abdomen_9.4ms held out    0.799   0.799    0.58  passed
+#   viano1989_lateral_pelvis_5.2ms held out    0.387   0.387    0.58  failed
+#   viano1989_lateral_pelvis_9.8ms held out    0.286   0.286    0.58  failed
+#   viano1989_lateral_thorax_4.4ms held out    0.586   0.586    0.58  passed
+#   viano1989_lateral_thorax_6.5ms held out    0.813   0.813    0.58  passed
+#   viano1989_lateral_thorax_9.5ms held out    0.828   0.828    0.58  passed
+#   yamada1970_femur_bending     held out        -       -    0.58  not_rated
+#   yamada1970_fibula_bending    held out        -       -    0.58  not_rated
+#   yamada1970_tibia_bending     held out        -       -    0.58  not_rated
 name: am50-calibrated
 body_model: am50
 origin: |
-  biofid calibrate calibration/problems/am50_default.yaml (problem 'am50-calibrated', file hash 4ded44f3716d8d8f) at commit 52c79fa5b5f543b0b457cdbc90ec79caa0807756; ceres levenberg_marquardt (autodiff), cost 1.8673 -> 0.53142, Function tolerance reached. |cost_change|/cost: 1.044582e-15 <= 1.000000e-14 (12 residual and 12 Jacobian evaluations, 12 successful and 0 unsuccessful steps); start values: am50 defaults; fitted (score before -> after): lebarbe2012_hub_4.3ms 0.998 -> 0.997, lebarbe2012_hub_6.7ms 0.726 -> 0.983, ivarsson2009_femur_bending 1.000 -> 1.000; held out: harden2021_tibia_lateral_bending 0.309 -> 0.292, iwamoto2009_biceps_indentation_0.16pct - -> -, iwamoto2009_biceps_indentation_5pct - -> -, kajzer1997_knee_bending_40kmh - -> -, kajzer1997_knee_shear_40kmh - -> -, kajzer1999_knee_bending_20kmh - -> -, kajzer1999_knee_shear_20kmh - -> -, kent2004_tabletop_belt 0.883 -> 0.416, kent2004_tabletop_double_belt 0.215 -> 0.427, kent2004_tabletop_hub 0.547 -> 0.354, kroell1971_hub_16mph 0.553 -> 0.790, viano1989_lateral_abdomen_4.8ms 0.475 -> 0.475, viano1989_lateral_abdomen_6.8ms 0.770 -> 0.770, viano1989_lateral_abdomen_9.4ms 0.803 -> 0.803, viano1989_lateral_pelvis_5.2ms 0.397 -> 0.397, viano1989_lateral_pelvis_9.8ms 0.316 -> 0.316, viano1989_lateral_thorax_4.4ms 0.584 -> 0.584, viano1989_lateral_thorax_6.5ms 0.818 -> 0.818, viano1989_lateral_thorax_9.5ms 0.783 -> 0.783, yamada1970_femur_bending - -> -, yamada1970_fibula_bending - -> -, yamada1970_tibia_bending - -> -
+  biofid calibrate calibration/problems/am50_default.yaml (problem 'am50-calibrated', file hash 4ded44f3716d8d8f) at commit 3ba7499069d6f43ecf5b43ddcfcf760f8416ef32; ceres levenberg_marquardt (autodiff), cost 1.8673 -> 0.53142, Function tolerance reached. |cost_change|/cost: 2.715912e-15 <= 1.000000e-14 (18 residual and 12 Jacobian evaluations, 12 successful and 6 unsuccessful steps); start values: am50 defaults; fitted (score before -> after): lebarbe2012_hub_4.3ms 0.998 -> 0.997, lebarbe2012_hub_6.7ms 0.726 -> 0.983, ivarsson2009_femur_bending 1.000 -> 1.000; held out: ewing1972_nbdl_15g_head_acceleration 0.565 -> 0.565, ewing1972_nbdl_15g_head_kinematics 0.543 -> 0.543, harden2021_tibia_lateral_bending 0.296 -> 0.277, iwamoto2009_biceps_indentation_0.16pct - -> -, iwamoto2009_biceps_indentation_5pct - -> -, kajzer1997_knee_bending_40kmh - -> -, kajzer1997_knee_shear_40kmh - -> -, kajzer1999_knee_bending_20kmh - -> -, kajzer1999_knee_shear_20kmh - -> -, kent2004_tabletop_belt 0.883 -> 0.266, kent2004_tabletop_double_belt 0.911 -> 0.277, kent2004_tabletop_hub 0.515 -> 0.232, kroell1971_hub_16mph 0.502 -> 0.711, lit002_volunteer_car_braking_1g - -> -, lit002_volunteer_sled_3.8g - -> -, miller2013_nearside_lateral_sled_3ms 0.403 -> 0.403, miller2013_nearside_lateral_sled_8ms 0.268 -> 0.268, shaw2009_pmhs_frontal_sled_40kmh 0.383 -> 0.376, vezin2001_pmhs_frontal_sled_50kmh_load_limiter - -> -, viano1989_lateral_abdomen_4.8ms 0.440 -> 0.440, viano1989_lateral_abdomen_6.8ms 0.838 -> 0.838, viano1989_lateral_abdomen_9.4ms 0.799 -> 0.799, viano1989_lateral_pelvis_5.2ms 0.387 -> 0.387, viano1989_lateral_pelvis_9.8ms 0.286 -> 0.286, viano1989_lateral_thorax_4.4ms 0.586 -> 0.586, viano1989_lateral_thorax_6.5ms 0.813 -> 0.813, viano1989_lateral_thorax_9.5ms 0.828 -> 0.828, yamada1970_femur_bending - -> -, yamada1970_fibula_bending - -> -, yamada1970_tibia_bending - -> -
 values:
   thorax/skin_stiffness: 1523.18351337 lb/in  # sd 840 lb/in (55 %)
   thorax/stiffness: 142.58545492 lb/in  # sd 123 lb/in (86 %)
