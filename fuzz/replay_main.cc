@@ -1,12 +1,12 @@
 // Replays inputs through the harnesses without libFuzzer, in any build:
 //   fuzz_replay HARNESS FILE_OR_FOLDER...                  exit 0 when every input was handled
-//   fuzz_replay HARNESS --raw fuzz/regressions/HARNESS SEEDS...   regressions as they are
+//   fuzz_replay HARNESS SEEDS... --raw fuzz/regressions/HARNESS  every path after --raw as is
 //   fuzz_replay --write-corpus DIR HARNESS FILE_OR_FOLDER...  writes them as a seed corpus
 //   fuzz_replay --show-refusals HARNESS ...            prints why each refused input was refused
 // A folder stands for every file below it (README.md files aside); a shipped file becomes the
 // harness's input through its seed maker (fuzz/harness.h); a path after --raw (what the fuzzer
-// saved: already the harness's input) is taken byte for byte. A finding aborts (or trips a
-// sanitizer) as it did under the fuzzer.
+// saved: already the harness's input) is taken byte for byte, and may not exist yet. A finding
+// aborts (or trips a sanitizer) as it did under the fuzzer.
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -39,6 +39,8 @@ bool CollectInputs(const std::vector<std::string>& args, std::vector<Input>* inp
       }
     } else if (fs::is_regular_file(p)) {
       inputs->push_back({p, raw});
+    } else if (raw) {
+      continue;  // a harness's regression folder exists once a fuzzer has found something
     } else {
       std::fprintf(stderr, "fuzz_replay: %s: no such file or folder\n", p.c_str());
       return false;
@@ -61,8 +63,8 @@ int main(int argc, char** argv) {
   }
   if (args.empty()) {
     std::fprintf(stderr,
-                 "usage: fuzz_replay [--show-refusals] [--write-corpus DIR] HARNESS [--raw] "
-                 "FILE_OR_FOLDER...\n"
+                 "usage: fuzz_replay [--show-refusals] [--write-corpus DIR] HARNESS "
+                 "FILE_OR_FOLDER... [--raw FILE_OR_FOLDER...]\n"
                  "harnesses: %s\n",
                  biofid::fuzz::HarnessNames().c_str());
     return 2;
