@@ -65,6 +65,7 @@ std::vector<Block> Blocks(const CsvTable& table, size_t column, Diagnostics* dia
 struct Sidecar {
   Provenance provenance;
   YamlLocator at;
+  std::optional<std::regex> name_regex;  // format.name_regex, compiled
 };
 
 Sidecar ReadSidecar(const std::filesystem::path& file) {
@@ -93,7 +94,7 @@ Sidecar ReadSidecar(const std::filesystem::path& file) {
   }
   if (!f.name_regex.empty()) {
     try {
-      std::regex check(f.name_regex);
+      out.name_regex.emplace(f.name_regex);
     } catch (const std::regex_error& e) {
       ThrowInputError(out.at.AtKey("format.name_regex",
                                    f.name_regex,
@@ -126,10 +127,9 @@ class DataFileLoader {
         table_(ReadCsv(file,
                        {.delimiter = f_.delimiter == "auto" ? '\0' : f_.delimiter[0],
                         .header_rows = f_.header_rows})) {
-    // ReadSidecar checked that it compiles
-    if (!f_.name_regex.empty()) name_regex_.emplace(f_.name_regex);
     out_.path = file.string();
     out_.provenance = std::move(sidecar.provenance);
+    name_regex_ = std::move(sidecar.name_regex);
   }
 
   DataFile Load() && {
@@ -652,7 +652,7 @@ class DataFileLoader {
   DataFile out_;
   Diagnostics diag_;
   std::map<std::string, std::string> column_units_;  // header -> unit
-  std::optional<std::regex> name_regex_;             // format.name_regex, compiled once
+  std::optional<std::regex> name_regex_;             // format.name_regex, compiled by ReadSidecar
 };
 
 DataFile LoadDataFile(const std::filesystem::path& file) { return LoadDataFileAt(file, 0); }
