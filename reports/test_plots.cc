@@ -81,10 +81,12 @@ std::optional<validation::RatedSpan> RatedSpanOf(const CaseResult& t, const std:
   return span;
 }
 
+// v[first, end) in display units (Scaled of a part).
 std::vector<double> Slice(const std::vector<double>& v, size_t first, size_t end, double factor) {
-  return Scaled(std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(first),
-                                    v.begin() + static_cast<std::ptrdiff_t>(end)),
-                factor);
+  std::vector<double> out;
+  out.reserve(end - first);
+  for (size_t i = first; i < end; ++i) out.push_back(v[i] / factor);
+  return out;
 }
 
 // The model's line, samples (time[i], xs[i], ys[i]): the rated part (RatedSpanOf) as the
